@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(mtac VERSION 0.1.0 LANGUAGES C CXX)
+
+# mtac: a C++ pipeline reproducing "MTAC: Hierarchical RL-based Multi-gait Terrain-adaptive
+# Quadruped Controller". Modules depend one way: core <- terrain <- sim <- env <- rl <- stages <- cli.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# NDEBUG is never set globally: Debian's libsimbody is a checked build, and client code that
+# includes Simbody headers must match the NDEBUG setting of the Simbody library it links
+# (see docs/building.md). Modules that do not include Simbody headers add it themselves.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+option(MTAC_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+if(MTAC_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+# Compile warnings for mtac's own code only.
+function(mtac_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+endfunction()
+# Release-only NDEBUG for modules that never include Simbody headers.
+function(mtac_ndebug target)
+  target_compile_definitions(${target} PRIVATE $<$<CONFIG:Release>:NDEBUG>)
+endfunction()
+
+# Build-time version information (git commit and dirty flag), regenerated on every build and
+# rewritten only when it changes.
+set(MTAC_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(mtac_version_info ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${MTAC_GENERATED_DIR}/version_info.cc
+          -DMTAC_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/gen_version.cmake
+  BYPRODUCTS ${MTAC_GENERATED_DIR}/version_info.cc
+  COMMENT "Embedding git commit")
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)

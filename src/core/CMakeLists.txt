@@ -1,0 +1,16 @@
+add_library(mtac_core STATIC
+  config.cc
+  config_check.cc
+  error.cc
+  hdf5_file.cc
+  provenance.cc
+  rng.cc
+  sha256.cc
+  ${MTAC_GENERATED_DIR}/version_info.cc)
+add_dependencies(mtac_core mtac_version_info)
+set_source_files_properties(${MTAC_GENERATED_DIR}/version_info.cc PROPERTIES GENERATED TRUE)
+target_include_directories(mtac_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(mtac_core PUBLIC yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})
+target_include_directories(mtac_core PUBLIC ${HDF5_INCLUDE_DIRS})
+mtac_warnings(mtac_core)
+mtac_ndebug(mtac_core)

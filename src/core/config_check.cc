@@ -1,0 +1,74 @@
+#include "core/config_check.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace mtac::config {
+
+Check Check::Positive() {
+  Check c;
+  c.kind_ = Kind::kPositive;
+  return c;
+}
+
+Check Check::NonNegative() {
+  Check c;
+  c.kind_ = Kind::kNonNegative;
+  return c;
+}
+
+Check Check::Range(double lo, double hi) {
+  Check c;
+  c.kind_ = Kind::kRange;
+  c.lo_ = lo;
+  c.hi_ = hi;
+  return c;
+}
+
+Check Check::OneOf(std::vector<std::string> allowed) {
+  Check c;
+  c.kind_ = Kind::kOneOf;
+  c.allowed_ = std::move(allowed);
+  return c;
+}
+
+std::string Check::Describe() const {
+  std::ostringstream s;
+  switch (kind_) {
+    case Kind::kNone:
+      return "";
+    case Kind::kPositive:
+      return "positive";
+    case Kind::kNonNegative:
+      return "non-negative";
+    case Kind::kRange:
+      s << "in [" << lo_ << ", " << hi_ << "]";
+      return s.str();
+    case Kind::kOneOf:
+      s << "one of {";
+      for (size_t i = 0; i < allowed_.size(); ++i) s << (i ? ", " : "") << allowed_[i];
+      s << "}";
+      return s.str();
+  }
+  return "";
+}
+
+bool Check::Accepts(double value) const {
+  switch (kind_) {
+    case Kind::kPositive:
+      return value > 0.0;
+    case Kind::kNonNegative:
+      return value >= 0.0;
+    case Kind::kRange:
+      return value >= lo_ && value <= hi_;
+    default:
+      return true;
+  }
+}
+
+bool Check::Accepts(const std::string& value) const {
+  if (kind_ != Kind::kOneOf) return true;
+  return std::find(allowed_.begin(), allowed_.end(), value) != allowed_.end();
+}
+
+}  // namespace mtac::config

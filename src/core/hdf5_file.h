@@ -1,0 +1,115 @@
+#pragma once
+// HDF5 artifact I/O over the HDF5 C API.
+//
+// Writer creates "PATH.tmp" and Commit() renames it onto PATH, so a failure never leaves a
+// half-written artifact and never destroys the previous one; a Writer destroyed without Commit()
+// deletes its temporary file. Reader opens an existing file; Reader::OpenArtifact also checks the
+// root attributes `schema` and `schema_version` (see core/provenance.h).
+//
+// Names are HDF5 paths ("/tiles/difficulty"); intermediate groups are created on write. Arrays
+// are stored in C (row-major) order with the given dims. Every error is an mtac::Error naming the
+// file and the object.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mtac::h5 {
+
+// An array read back: data in C order and its dims.
+template <class T>
+struct Array {
+  std::vector<T> data;
+  std::vector<hsize_t> dims;
+  size_t size() const { return data.size(); }
+};
+
+class Writer {
+ public:
+  explicit Writer(std::filesystem::path path);
+  ~Writer();
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Typed arrays: T is float, double, int32_t, int64_t, uint8_t or uint64_t.
+  template <class T>
+  void WriteArray(const std::string& name, const T* data, const std::vector<hsize_t>& dims);
+  template <class T>
+  void WriteArray(const std::string& name, const std::vector<T>& data) {
+    WriteArray(name, data.data(), {static_cast<hsize_t>(data.size())});
+  }
+  template <class T>
+  void WriteScalar(const std::string& name, T value) {
+    WriteArray(name, &value, {});
+  }
+  void WriteStrings(const std::string& name, const std::vector<std::string>& values);
+  void WriteString(const std::string& name, const std::string& value);
+
+  // Attributes on an existing object ("/" for the root). T as for arrays, plus std::string.
+  void SetAttribute(const std::string& object, const std::string& name, const std::string& value);
+  void SetAttribute(const std::string& object, const std::string& name, const char* value) {
+    SetAttribute(object, name, std::string(value));
+  }
+  void SetAttribute(const std::string& object, const std::string& name, double value);
+  void SetAttribute(const std::string& object, const std::string& name, int64_t value);
+  void SetAttribute(const std::string& object, const std::string& name,
+                    const std::vector<std::string>& values);
+  void SetAttribute(const std::string& object, const std::string& name,
+                    const std::vector<double>& values);
+
+  void CreateGroup(const std::string& name);
+
+  // Closes the file and renames it onto the final path.
+  void Commit();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  hid_t file_ = -1;
+  std::filesystem::path path_;
+  std::filesystem::path temp_path_;
+  bool committed_ = false;
+};
+
+class Reader {
+ public:
+  // Opens any readable HDF5 file; fails clearly for a missing, truncated or non-HDF5 file.
+  explicit Reader(std::filesystem::path path);
+  // Opens an artifact and checks its root `schema` equals `schema` and `schema_version` is at
+  // most `max_version` (and at least 1).
+  static Reader OpenArtifact(const std::filesystem::path& path, const std::string& schema,
+                             int64_t max_version);
+  ~Reader();
+  Reader(Reader&& other) noexcept;
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  bool Has(const std::string& name) const;
+  template <class T>
+  Array<T> ReadArray(const std::string& name) const;
+  template <class T>
+  T ReadScalar(const std::string& name) const;
+  std::vector<std::string> ReadStrings(const std::string& name) const;
+  std::string ReadString(const std::string& name) const;
+
+  bool HasAttribute(const std::string& object, const std::string& name) const;
+  std::string GetStringAttribute(const std::string& object, const std::string& name) const;
+  double GetDoubleAttribute(const std::string& object, const std::string& name) const;
+  int64_t GetIntAttribute(const std::string& object, const std::string& name) const;
+  std::vector<std::string> GetStringsAttribute(const std::string& object,
+                                               const std::string& name) const;
+  std::vector<double> GetDoublesAttribute(const std::string& object, const std::string& name) const;
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  [[noreturn]] void Fail(const std::string& what) const;
+  hid_t OpenDataset(const std::string& name) const;
+  hid_t OpenAttribute(const std::string& object, const std::string& name) const;
+  hid_t file_ = -1;
+  std::filesystem::path path_;
+};
+
+}  // namespace mtac::h5

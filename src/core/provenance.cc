@@ -1,0 +1,57 @@
+#include "core/provenance.h"
+
+#include <ctime>
+
+#include "core/sha256.h"
+#include "core/version.h"
+
+namespace mtac {
+
+std::string UtcNowIso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
+}
+
+void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header) {
+  std::vector<std::string> paths;
+  std::vector<std::string> hashes;
+  for (const auto& input : header.inputs) {
+    paths.push_back(input.string());
+    hashes.push_back(Sha256File(input));
+  }
+  writer.SetAttribute("/", "schema", header.schema);
+  writer.SetAttribute("/", "schema_version", header.schema_version);
+  writer.SetAttribute("/", "stage", header.stage);
+  writer.SetAttribute("/", "stage_version", header.stage_version);
+  writer.SetAttribute("/", "mtac_version", version_info::kMtacVersion);
+  writer.SetAttribute("/", "git_commit", version_info::kGitCommit);
+  writer.SetAttribute("/", "git_dirty", int64_t{version_info::kGitDirty ? 1 : 0});
+  writer.SetAttribute("/", "config_yaml", header.config_yaml);
+  writer.SetAttribute("/", "seed", static_cast<int64_t>(header.seed));
+  writer.SetAttribute("/", "created_utc", UtcNowIso8601());
+  writer.SetAttribute("/", "input_paths", paths);
+  writer.SetAttribute("/", "input_sha256", hashes);
+}
+
+Provenance ReadProvenance(const h5::Reader& reader) {
+  Provenance p;
+  p.schema = reader.GetStringAttribute("/", "schema");
+  p.schema_version = reader.GetIntAttribute("/", "schema_version");
+  p.stage = reader.GetStringAttribute("/", "stage");
+  p.stage_version = reader.GetIntAttribute("/", "stage_version");
+  p.mtac_version = reader.GetStringAttribute("/", "mtac_version");
+  p.git_commit = reader.GetStringAttribute("/", "git_commit");
+  p.git_dirty = reader.GetIntAttribute("/", "git_dirty") != 0;
+  p.config_yaml = reader.GetStringAttribute("/", "config_yaml");
+  p.seed = static_cast<uint64_t>(reader.GetIntAttribute("/", "seed"));
+  p.created_utc = reader.GetStringAttribute("/", "created_utc");
+  p.input_paths = reader.GetStringsAttribute("/", "input_paths");
+  p.input_sha256 = reader.GetStringsAttribute("/", "input_sha256");
+  return p;
+}
+
+}  // namespace mtac
