@@ -1,3 +1,25 @@
 include(Catch)
 add_library(mtac_test_main STATIC catch_main.cc)
 target_link_libraries(mtac_test_main PUBLIC Catch2::Catch2)
+
+# One test binary per module, tests/<module>/*_test.cc, registered with CTest test by test.
+# MTAC_TEST_DATA_DIR points at tests/data; MTAC_SOURCE_DIR at the repository root.
+function(mtac_add_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE mtac_test_main ${ARGN})
+  target_compile_definitions(${module}_tests PRIVATE
+    MTAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MTAC_BINARY="$<TARGET_FILE_DIR:mtac>/mtac")
+  mtac_warnings(${module}_tests)
+  catch_discover_tests(${module}_tests TEST_PREFIX "${module}/" WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(module core terrain sim env rl hrl eval stages cli)
+  if(TARGET mtac_${module})
+    mtac_add_module_tests(${module} mtac_${module})
+  endif()
+endforeach()

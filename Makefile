@@ -1,0 +1,49 @@
+# mtac: the two commands are `make all-experiments` and `make test` (see README.md).
+# Each does its own set-up: missing Debian packages are installed (as root), external builds
+# (a Release Simbody) are found again or rebuilt, then CMake configures and compiles.
+
+SHELL := /bin/bash
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+MTAC := $(BUILD_DIR)/mtac
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test all-experiments terrain clean format
+
+all: build
+
+deps:
+	@scripts/install_deps.sh
+	@if [ -x scripts/build_simbody.sh ]; then scripts/build_simbody.sh; fi
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: $(BUILD_DIR)/CMakeCache.txt
+
+build: deps configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# ---- The pipeline -----------------------------------------------------------------------------
+# Stage 1: terrain. Every config in configs/terrain/ becomes artifacts/terrain/NAME.h5 plus a
+# shaded top view reports/terrain/NAME.png.
+TERRAIN_CONFIGS := $(wildcard configs/terrain/*.yaml)
+TERRAIN_FILES := $(patsubst configs/terrain/%.yaml,artifacts/terrain/%.h5,$(TERRAIN_CONFIGS))
+
+terrain: build
+	@$(MAKE) --no-print-directory $(TERRAIN_FILES)
+
+artifacts/terrain/%.h5: configs/terrain/%.yaml $(MTAC)
+	$(MTAC) terrain --config $< --out $@ --picture reports/terrain/$*.png
+
+all-experiments: build
+	@$(MAKE) --no-print-directory terrain
+
+format:
+	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc' 'tests/*.h')
+
+clean:
+	rm -rf $(BUILD_DIR)

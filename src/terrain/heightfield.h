@@ -1,0 +1,41 @@
+#pragma once
+// A regular-grid heightfield in the world frame G (z up, SI units).
+//
+// Vertex (ix, iy) sits at world point (origin_x_m + ix * cell_size_m, origin_y_m + iy * cell_size_m)
+// with height height_m[ix * ny + iy] (x-major, as the HDF5 dataset /height_m of shape (nx, ny)).
+// Between vertices the surface is bilinear. Outside the grid the edge heights continue.
+
+#include <cstddef>
+#include <vector>
+
+namespace mtac::terrain {
+
+struct Heightfield {
+  int nx = 0;                 // vertices along world x
+  int ny = 0;                 // vertices along world y
+  double cell_size_m = 0.1;   // vertex spacing, m
+  double origin_x_m = 0.0;    // world x of vertex (0, 0), m
+  double origin_y_m = 0.0;    // world y of vertex (0, 0), m
+  std::vector<float> height_m;  // (nx * ny), x-major, m
+
+  float at(int ix, int iy) const { return height_m[static_cast<size_t>(ix) * ny + iy]; }
+  float& at(int ix, int iy) { return height_m[static_cast<size_t>(ix) * ny + iy]; }
+  double x_max_m() const { return origin_x_m + (nx - 1) * cell_size_m; }
+  double y_max_m() const { return origin_y_m + (ny - 1) * cell_size_m; }
+};
+
+// Surface height (m) at world (x, y), bilinear between vertices, clamped at the edges.
+double HeightAt(const Heightfield& field, double x_m, double y_m);
+
+// Surface height and its gradient dz/dx, dz/dy at world (x, y) (bilinear patch derivative).
+struct HeightSample {
+  double height_m = 0.0;
+  double dz_dx = 0.0;
+  double dz_dy = 0.0;
+};
+HeightSample SampleHeight(const Heightfield& field, double x_m, double y_m);
+
+// Maximum height over the vertices inside the axis-aligned box [x0, x1] x [y0, y1] (m).
+double MaxHeightIn(const Heightfield& field, double x0_m, double x1_m, double y0_m, double y1_m);
+
+}  // namespace mtac::terrain
