@@ -112,8 +112,7 @@ YAML::Node LoadYamlFile(const std::filesystem::path& path) {
 YAML::Node ParseSetOverride(const std::string& assignment) {
   const size_t eq = assignment.find('=');
   const std::string source = "--set " + assignment;
-  if (eq == std::string::npos || eq == 0)
-    throw Error(source + ": expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw Error(source + ": expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   YAML::Node value;

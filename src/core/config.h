@@ -43,7 +43,9 @@ class YamlReader;
 
 // A struct is a config section when it lists its fields through Visit.
 template <class T>
-concept Section = requires(T& t, YamlReader& r) { t.Visit(r); };
+concept Section = requires(T& t, YamlReader& r) {
+  t.Visit(r);
+};
 
 template <class T>
 concept HasValidate = requires(const T& t) {
@@ -103,7 +105,9 @@ class YamlReader {
   }
 
  private:
-  std::string Join(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::string Join(const std::string& key) const {
+    return prefix_.empty() ? key : prefix_ + "." + key;
+  }
   [[noreturn]] void Fail(const std::string& path, const std::string& expected,
                          const YAML::Node& node) const;
 
@@ -112,7 +116,8 @@ class YamlReader {
     if constexpr (Section<T>) {
       ReadSection(node, value, path);
     } else if constexpr (std::is_same_v<T, bool>) {
-      if (!node.IsScalar() || !detail::ParseBool(node.Scalar(), value)) Fail(path, "true or false", node);
+      if (!node.IsScalar() || !detail::ParseBool(node.Scalar(), value))
+        Fail(path, "true or false", node);
     } else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) {
       int64_t v = 0;
       const std::string expected = detail::Expectation("integer", check);

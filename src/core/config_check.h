@@ -1,6 +1,7 @@
 #pragma once
 // A constraint on one config field, checked when a YAML layer sets the field, so that the error
-// names the file that set the bad value: "FILE: grid.num_rows: expected a positive integer, got -3".
+// names the file that set the bad value: "FILE: grid.num_rows: expected a positive integer, got
+// -3".
 
 #include <optional>
 #include <string>
@@ -10,7 +11,7 @@ namespace mtac::config {
 
 class Check {
  public:
-  Check() = default;  // no constraint beyond the type
+  Check() = default;                         // no constraint beyond the type
   static Check Positive();                   // > 0
   static Check NonNegative();                // >= 0
   static Check Range(double lo, double hi);  // lo <= x <= hi

@@ -94,8 +94,8 @@ Writer::Writer(std::filesystem::path path) : path_(std::move(path)) {
     std::error_code ec;
     std::filesystem::create_directories(path_.parent_path(), ec);
     if (ec)
-      throw Error(path_.string() + ": cannot create folder " + path_.parent_path().string() +
-                  " (" + ec.message() + ")");
+      throw Error(path_.string() + ": cannot create folder " + path_.parent_path().string() + " (" +
+                  ec.message() + ")");
   }
   file_ = H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw Error(temp_path_.string() + ": cannot create HDF5 file");
@@ -113,12 +113,15 @@ template <class T>
 void Writer::WriteArray(const std::string& name, const T* data, const std::vector<hsize_t>& dims) {
   hid_t space = Dataspace(dims);
   hid_t lcpl = IntermediateGroups();
-  hid_t dset = H5Dcreate2(file_, name.c_str(), NativeType<T>(), space, lcpl, H5P_DEFAULT,
-                          H5P_DEFAULT);
+  hid_t dset =
+      H5Dcreate2(file_, name.c_str(), NativeType<T>(), space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   H5Pclose(lcpl);
   H5Sclose(space);
   if (dset < 0) throw Error(path_.string() + ": cannot create dataset " + name);
-  herr_t status = H5Dwrite(dset, NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  herr_t status =
+      count == 0 ? 0 : H5Dwrite(dset, NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   H5Dclose(dset);
   if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
 }
@@ -139,7 +142,10 @@ void Writer::WriteStrings(const std::string& name, const std::vector<std::string
   hid_t lcpl = IntermediateGroups();
   hid_t dset = H5Dcreate2(file_, name.c_str(), type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   H5Pclose(lcpl);
-  herr_t status = dset < 0 ? -1 : H5Dwrite(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data());
+  herr_t status = dset < 0 ? -1
+                  : values.empty()
+                      ? 0
+                      : H5Dwrite(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data());
   if (dset >= 0) H5Dclose(dset);
   H5Sclose(space);
   H5Tclose(type);
@@ -169,7 +175,9 @@ void PutAttribute(hid_t file, const std::filesystem::path& path, const std::stri
   if (obj < 0) throw Error(path.string() + ": no object " + object + " for attribute " + name);
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
   hid_t attr = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  herr_t status = attr < 0 ? -1 : H5Awrite(attr, type, data);
+  herr_t status = attr < 0                                   ? -1
+                  : H5Sget_simple_extent_npoints(space) == 0 ? 0
+                                                             : H5Awrite(attr, type, data);
   if (attr >= 0) H5Aclose(attr);
   H5Oclose(obj);
   if (status < 0) throw Error(path.string() + ": cannot write attribute " + object + "@" + name);
@@ -234,7 +242,9 @@ void Writer::Commit() {
   file_ = -1;
   std::error_code ec;
   std::filesystem::rename(temp_path_, path_, ec);
-  if (ec) throw Error(path_.string() + ": cannot rename " + temp_path_.string() + " (" + ec.message() + ")");
+  if (ec)
+    throw Error(path_.string() + ": cannot rename " + temp_path_.string() + " (" + ec.message() +
+                ")");
   committed_ = true;
 }
 
@@ -259,7 +269,8 @@ Reader Reader::OpenArtifact(const std::filesystem::path& path, const std::string
   const int64_t version = reader.GetIntAttribute("/", "schema_version");
   if (version < 1 || version > max_version)
     reader.Fail("schema_version " + std::to_string(version) + " of '" + schema +
-                "' is not supported (this mtac reads versions 1 to " + std::to_string(max_version) + ")");
+                "' is not supported (this mtac reads versions 1 to " + std::to_string(max_version) +
+                ")");
   return reader;
 }
 
@@ -310,7 +321,9 @@ Array<T> Reader::ReadArray(const std::string& name) const {
     Fail("dataset " + name + " is not numeric");
   }
   out.data.resize(static_cast<size_t>(std::max<hssize_t>(n, 0)));
-  const herr_t status = H5Dread(dset, NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data.data());
+  const herr_t status = out.data.empty() ? 0
+                                         : H5Dread(dset, NativeType<T>(), H5S_ALL, H5S_ALL,
+                                                   H5P_DEFAULT, out.data.data());
   H5Dclose(dset);
   if (status < 0) Fail("cannot read dataset " + name + " (truncated or corrupt?)");
   return out;
@@ -386,7 +399,8 @@ std::vector<std::string> Reader::GetStringsAttribute(const std::string& object,
   bool ok = H5Tget_class(type) == H5T_STRING;
   if (ok) {
     try {
-      out = ReadStringData(type, space, [&](hid_t mem, void* buffer) { return H5Aread(attr, mem, buffer); });
+      out = ReadStringData(type, space,
+                           [&](hid_t mem, void* buffer) { return H5Aread(attr, mem, buffer); });
     } catch (const Error&) {
       ok = false;
     }
@@ -415,7 +429,7 @@ std::vector<double> Reader::GetDoublesAttribute(const std::string& object,
   H5Tclose(type);
   std::vector<double> out(static_cast<size_t>(std::max<hssize_t>(n, 0)));
   const bool ok = (type_class == H5T_INTEGER || type_class == H5T_FLOAT) &&
-                  H5Aread(attr, H5T_NATIVE_DOUBLE, out.data()) >= 0;
+                  (out.empty() || H5Aread(attr, H5T_NATIVE_DOUBLE, out.data()) >= 0);
   H5Aclose(attr);
   if (!ok) Fail("attribute " + object + "@" + name + " is not numeric");
   return out;

@@ -1,9 +1,9 @@
 #pragma once
 // A regular-grid heightfield in the world frame G (z up, SI units).
 //
-// Vertex (ix, iy) sits at world point (origin_x_m + ix * cell_size_m, origin_y_m + iy * cell_size_m)
-// with height height_m[ix * ny + iy] (x-major, as the HDF5 dataset /height_m of shape (nx, ny)).
-// Between vertices the surface is bilinear. Outside the grid the edge heights continue.
+// Vertex (ix, iy) sits at world point (origin_x_m + ix * cell_size_m, origin_y_m + iy *
+// cell_size_m) with height height_m[ix * ny + iy] (x-major, as the HDF5 dataset /height_m of shape
+// (nx, ny)). Between vertices the surface is bilinear. Outside the grid the edge heights continue.
 
 #include <cstddef>
 #include <vector>
@@ -11,11 +11,11 @@
 namespace mtac::terrain {
 
 struct Heightfield {
-  int nx = 0;                 // vertices along world x
-  int ny = 0;                 // vertices along world y
-  double cell_size_m = 0.1;   // vertex spacing, m
-  double origin_x_m = 0.0;    // world x of vertex (0, 0), m
-  double origin_y_m = 0.0;    // world y of vertex (0, 0), m
+  int nx = 0;                   // vertices along world x
+  int ny = 0;                   // vertices along world y
+  double cell_size_m = 0.1;     // vertex spacing, m
+  double origin_x_m = 0.0;      // world x of vertex (0, 0), m
+  double origin_y_m = 0.0;      // world y of vertex (0, 0), m
   std::vector<float> height_m;  // (nx * ny), x-major, m
 
   float at(int ix, int iy) const { return height_m[static_cast<size_t>(ix) * ny + iy]; }

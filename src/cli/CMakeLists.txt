@@ -1,0 +1,8 @@
+add_library(mtac_cli STATIC config_options.cc terrain_command.cc)
+target_link_libraries(mtac_cli PUBLIC mtac_stages CLI11::CLI11)
+mtac_warnings(mtac_cli)
+
+add_executable(mtac main.cc)
+target_link_libraries(mtac PRIVATE mtac_cli)
+set_target_properties(mtac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+mtac_warnings(mtac)

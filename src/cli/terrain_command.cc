@@ -1,0 +1,45 @@
+#include "cli/terrain_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/config_options.h"
+#include "stages/terrain_stage.h"
+
+namespace mtac::cli {
+
+void AddTerrainCommand(CLI::App& app) {
+  struct Options {
+    ConfigOptions config;
+    std::filesystem::path out;
+    std::filesystem::path picture;
+    bool no_picture = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "terrain",
+      "Generate a heightfield terrain (curriculum, evaluation rows or test map) as HDF5");
+  AddConfigOptions(*command, options->config);
+  command->add_option("--out", options->out, "Output terrain file (.h5)")->required();
+  command->add_option("--picture", options->picture,
+                      "Shaded top-view PNG to write (default: next to --out, with .png)");
+  command->add_flag("--no-picture", options->no_picture, "Do not write the picture");
+  command->callback([options] {
+    const auto request = MakeLoadRequest(options->config, "terrain");
+    const auto config = config::Load<terrain::TerrainConfig>(request);
+    const std::string yaml = config::ToYaml(config);
+    if (options->config.print_config) std::cout << yaml;
+    std::optional<std::filesystem::path> picture;
+    if (!options->no_picture)
+      picture = options->picture.empty()
+                    ? std::filesystem::path(options->out).replace_extension(".png")
+                    : options->picture;
+    const auto s = stages::RunTerrainStage(config, yaml, options->out, picture);
+    std::printf("terrain: wrote %s (%s, %d x %d cells, %zu tiles, %zu courses) in %.2f s%s%s\n",
+                options->out.c_str(), config.layout.c_str(), s.nx, s.ny, s.num_tiles, s.num_courses,
+                s.seconds, picture ? "; picture " : "", picture ? picture->c_str() : "");
+  });
+}
+
+}  // namespace mtac::cli

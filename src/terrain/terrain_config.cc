@@ -1,0 +1,48 @@
+#include "terrain/terrain_config.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace mtac::terrain {
+namespace {
+
+std::string CheckShares(const std::vector<FamilyShare>& shares, const std::string& key,
+                        bool must_sum_to_one) {
+  if (shares.empty()) return key + ": expected a non-empty list of {family, proportion}";
+  double sum = 0.0;
+  for (const auto& s : shares) sum += s.proportion;
+  if (must_sum_to_one && std::abs(sum - 1.0) > 1e-6) {
+    std::ostringstream m;
+    m << key << ": expected proportions summing to 1, got " << sum;
+    return m.str();
+  }
+  if (!(sum > 0.0)) return key + ": expected at least one positive proportion";
+  return "";
+}
+
+}  // namespace
+
+std::string TerrainConfig::Validate() const {
+  const int tile_px = static_cast<int>(raster.tile_length_m / raster.horizontal_scale_m);
+  const int tile_py = static_cast<int>(raster.tile_width_m / raster.horizontal_scale_m);
+  if (tile_px < 2 || tile_py < 2)
+    return "raster.tile_length_m: expected a tile of at least 2 x 2 cells";
+  if (layout == "curriculum") return CheckShares(curriculum.families, "curriculum.families", true);
+  if (layout == "eval_rows") {
+    if (eval_rows.types.empty()) return "eval_rows.types: expected at least one type";
+    if (eval_rows.difficulty_scales.empty())
+      return "eval_rows.difficulty_scales: expected at least one scale";
+    if (raster.border_size_m < eval_rows.start_margin_m + 1.0)
+      return "raster.border_size_m: expected at least eval_rows.start_margin_m + 1 m of flat "
+             "ground before the start";
+    return "";
+  }
+  if (test_map.difficulty_range[0] > test_map.difficulty_range[1])
+    return "test_map.difficulty_range: expected [low, high] with low <= high";
+  if (raster.border_size_m < test_map.start_margin_m + 1.0)
+    return "raster.border_size_m: expected at least test_map.start_margin_m + 1 m of flat ground "
+           "before the start";
+  return CheckShares(test_map.families, "test_map.families", false);
+}
+
+}  // namespace mtac::terrain

@@ -1,0 +1,128 @@
+#pragma once
+// Configuration of the terrain stage (configs/terrain/*.yaml). One file describes one terrain
+// artifact: the raster, the layout and its section, and the family parameters.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "terrain/family_params.h"
+
+namespace mtac::terrain {
+
+struct RasterConfig {
+  double horizontal_scale_m = 0.1;  // cell size
+  double vertical_scale_m = 0.005;  // height quantum
+  double tile_length_m = 8.0;       // along world x
+  double tile_width_m = 8.0;        // along world y
+  double border_size_m = 25.0;      // flat margin on every side
+  template <class V>
+  void Visit(V& v) {
+    v("horizontal_scale_m", horizontal_scale_m, Check::Positive());
+    v("vertical_scale_m", vertical_scale_m, Check::Positive());
+    v("tile_length_m", tile_length_m, Check::Positive());
+    v("tile_width_m", tile_width_m, Check::Positive());
+    v("border_size_m", border_size_m, Check::NonNegative());
+  }
+};
+
+// A family with its share of the columns (curricula) or its sampling weight (test maps).
+struct FamilyShare {
+  std::string family = "flat";
+  double proportion = 1.0;
+  template <class V>
+  void Visit(V& v) {
+    v("family", family, Check::OneOf(FamilyNames()));
+    v("proportion", proportion, Check::NonNegative());
+  }
+};
+
+// Layout (a): num_rows x num_cols tiles, difficulty = row / num_rows, column j's family chosen by
+// c = j / num_cols + 0.001 against the cumulative proportions (legged_gym's rule).
+struct CurriculumConfig {
+  int num_rows = 10;
+  int num_cols = 10;
+  std::vector<FamilyShare> families = {{"flat", 1.0}};
+  template <class V>
+  void Visit(V& v) {
+    v("num_rows", num_rows, Check::Positive());
+    v("num_cols", num_cols, Check::Positive());
+    v("families", families);
+  }
+};
+
+// One evaluation terrain type: a name used by sweeps and reports, and the family it is made of.
+struct EvalType {
+  std::string name = "stairs";
+  std::string family = "stairs_pyramid";
+  template <class V>
+  void Visit(V& v) {
+    v("name", name);
+    v("family", family, Check::OneOf(FamilyNames()));
+  }
+};
+
+// Layout (c): for each type, scale s and realization, a 1 x num_sections row whose k-th section
+// (k = 1..num_sections) has difficulty s * k / num_sections. Rows are stacked along y.
+struct EvalRowsConfig {
+  std::vector<EvalType> types = {
+      {"stairs", "stairs_pyramid"}, {"bumpy", "bumps"}, {"steps", "discrete_obstacles"}};
+  std::vector<double> difficulty_scales = {0.5, 1.0};
+  int num_sections = 5;
+  int num_realizations = 1;     // copies of each row with different random streams
+  double start_margin_m = 2.0;  // the robot starts this far before section 1
+  template <class V>
+  void Visit(V& v) {
+    v("types", types);
+    v("difficulty_scales", difficulty_scales, Check::NonNegative());
+    v("num_sections", num_sections, Check::Positive());
+    v("num_realizations", num_realizations, Check::Positive());
+    v("start_margin_m", start_margin_m, Check::Positive());
+  }
+};
+
+// Layout (d): num_maps courses, each of num_sections tiles with families drawn by weight and
+// difficulties uniform in difficulty_range; start before the first section, goal after the last.
+struct TestMapConfig {
+  int num_maps = 4;
+  int num_sections = 6;
+  std::vector<FamilyShare> families = {
+      {"bumps", 1.0}, {"stairs_pyramid", 0.5}, {"stairs_pit", 0.5}, {"discrete_obstacles", 1.0}};
+  std::array<double, 2> difficulty_range = {0.2, 0.8};
+  double start_margin_m = 2.0;
+  template <class V>
+  void Visit(V& v) {
+    v("num_maps", num_maps, Check::Positive());
+    v("num_sections", num_sections, Check::Positive());
+    v("families", families);
+    v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0));
+    v("start_margin_m", start_margin_m, Check::Positive());
+  }
+};
+
+struct TerrainConfig {
+  uint64_t seed = 1;
+  std::string layout = "curriculum";
+  RasterConfig raster;
+  CurriculumConfig curriculum;
+  EvalRowsConfig eval_rows;
+  TestMapConfig test_map;
+  FamilyParams family_params;
+
+  template <class V>
+  void Visit(V& v) {
+    v("seed", seed);
+    v("layout", layout, Check::OneOf({"curriculum", "eval_rows", "test_map"}));
+    v("raster", raster);
+    v("curriculum", curriculum);
+    v("eval_rows", eval_rows);
+    v("test_map", test_map);
+    v("family_params", family_params);
+  }
+  // Cross-field checks; "" when valid.
+  std::string Validate() const;
+};
+
+}  // namespace mtac::terrain
