@@ -17,6 +17,9 @@ endif()
 # (see docs/building.md). Modules that do not include Simbody headers add it themselves.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+# No implicit fused multiply-add: results then follow the written expressions (and the previous
+# work's formulas) bit for bit, whatever the CPU. Explicit SIMD kernels (Eigen's GEMM) still use FMA.
+add_compile_options(-ffp-contract=off)
 option(MTAC_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 if(MTAC_NATIVE)
   add_compile_options(-march=native)
@@ -28,6 +31,35 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Catch2 2 REQUIRED)
+
+# Simbody for src/sim: "release" = the Release build made by scripts/build_simbody.sh (the default
+# when found), "system" = Debian's checked libsimbody. NDEBUG must match the library (MTAC_SIMBODY_NDEBUG).
+set(MTAC_SIMBODY_RELEASE_PREFIX "/opt/mtac/simbody-3.7-release" CACHE PATH "Release Simbody prefix")
+set(MTAC_SIMBODY "auto" CACHE STRING "Simbody to link: release, system or auto")
+set_property(CACHE MTAC_SIMBODY PROPERTY STRINGS auto release system)
+set(_mtac_simbody_choice ${MTAC_SIMBODY})
+if(_mtac_simbody_choice STREQUAL "auto")
+  if(EXISTS ${MTAC_SIMBODY_RELEASE_PREFIX}/.mtac-simbody-release.stamp)
+    set(_mtac_simbody_choice release)
+  else()
+    set(_mtac_simbody_choice system)
+    message(WARNING "Release Simbody not found at ${MTAC_SIMBODY_RELEASE_PREFIX} (run make deps); "
+                    "using Debian's checked libsimbody, 1.4-1.9x slower")
+  endif()
+endif()
+if(_mtac_simbody_choice STREQUAL "release")
+  set(Simbody_DIR ${MTAC_SIMBODY_RELEASE_PREFIX}/lib/cmake/simbody CACHE PATH "" FORCE)
+  find_package(Simbody REQUIRED CONFIG)
+  set(MTAC_SIMBODY_NDEBUG ON)
+else()
+  if(Simbody_DIR MATCHES "^${MTAC_SIMBODY_RELEASE_PREFIX}")
+    unset(Simbody_DIR CACHE)
+  endif()
+  find_package(Simbody REQUIRED CONFIG)
+  set(MTAC_SIMBODY_NDEBUG OFF)
+endif()
+message(STATUS "mtac: Simbody ${_mtac_simbody_choice} (${Simbody_ROOT_DIR}), NDEBUG ${MTAC_SIMBODY_NDEBUG}")
+find_package(urdfdom REQUIRED)
 
 # Compile warnings for mtac's own code only.
 function(mtac_warnings target)

@@ -1,0 +1,114 @@
+// The `mtac terrain` command end to end: output written, and for bad input a one-line error, a
+// non-zero exit status and an existing output left untouched.
+
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <string>
+
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "test_util.h"
+
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+RunResult Run(const mtac::testing::TempDir& dir, const std::string& args) {
+  const std::string command = std::string(MTAC_BINARY) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = mtac::testing::ReadText(dir / "stdout");
+  r.err = mtac::testing::ReadText(dir / "stderr");
+  return r;
+}
+
+size_t Lines(const std::string& s) {
+  size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const char* kSmall =
+    "seed: 2\ncurriculum:\n  num_rows: 2\n  num_cols: 2\nraster: {border_size_m: 1}\n";
+
+}  // namespace
+
+TEST_CASE("mtac terrain writes the artifact, its picture and provenance", "[cli][terrain]") {
+  mtac::testing::TempDir dir("cli_terrain_ok");
+  mtac::testing::WriteText(dir / "t.yaml", kSmall);
+  const auto out = dir / "sub" / "t.h5";
+  const RunResult r = Run(dir, "terrain --config " + (dir / "t.yaml").string() + " --out " +
+                                   out.string() + " --set curriculum.num_cols=3");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("terrain: wrote") == 0);
+  CHECK(std::filesystem::exists(dir / "sub" / "t.png"));
+  const auto p = mtac::ReadProvenance(mtac::h5::Reader(out));
+  CHECK(p.schema == "mtac.terrain");
+  CHECK(p.seed == 2);
+  CHECK(p.config_yaml.find("num_cols: 3") != std::string::npos);
+}
+
+TEST_CASE("mtac terrain config errors: one line, exit 1, previous output untouched",
+          "[cli][terrain]") {
+  mtac::testing::TempDir dir("cli_terrain_errors");
+  const auto out = dir / "t.h5";
+  mtac::testing::WriteText(out, "previous artifact");
+  const auto config = (dir / "t.yaml").string();
+  const std::string tail = " --out " + out.string();
+  struct Case {
+    std::string yaml;
+    std::string extra;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"curriculum: {num_rows: -3}\n", "",
+       config + ": curriculum.num_rows: expected a positive integer, got -3"},
+      {"curriculum: {num_rowz: 3}\n", "", config + ": curriculum.num_rowz: unknown key"},
+      {"curriculum: {num_rows: many}\n", "",
+       config + ": curriculum.num_rows: expected a positive integer, got many"},
+      {"raster: {horizontal_scale_m: 0}\n", "",
+       config + ": raster.horizontal_scale_m: expected a positive number, got 0"},
+      {kSmall, " --set curriculum.num_rows", "--set curriculum.num_rows: expected key.path=value"},
+      {kSmall, " --set curriculum.num_rows=0",
+       "--set curriculum.num_rows=0: curriculum.num_rows: expected a positive integer, got 0"},
+      {kSmall, " --profile " + (dir / "missing_profile.yaml").string(),
+       (dir / "missing_profile.yaml").string() + ": cannot open file"},
+  };
+  for (const Case& c : cases) {
+    mtac::testing::WriteText(dir / "t.yaml", c.yaml);
+    const RunResult r = Run(dir, "terrain --config " + config + tail + c.extra);
+    INFO(c.yaml << c.extra << " -> " << r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.rfind("mtac: error: " + c.message, 0) == 0);
+    CHECK(mtac::testing::ReadText(out) == "previous artifact");
+    CHECK_FALSE(std::filesystem::exists(dir / "t.h5.tmp"));
+  }
+  const RunResult missing = Run(dir, "terrain --config " + (dir / "none.yaml").string() + tail);
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.err == "mtac: error: " + (dir / "none.yaml").string() +
+                           ": cannot open file (No such file or directory)\n");
+  CHECK(mtac::testing::ReadText(out) == "previous artifact");
+}
+
+TEST_CASE("mtac usage errors exit non-zero and --help documents the options", "[cli]") {
+  mtac::testing::TempDir dir("cli_usage");
+  CHECK(Run(dir, "").exit_code != 0);
+  CHECK(Run(dir, "no-such-stage").exit_code != 0);
+  CHECK(Run(dir, "terrain --out x.h5").exit_code != 0);  // --config is required
+  const RunResult help = Run(dir, "terrain --help");
+  CHECK(help.exit_code == 0);
+  for (const char* option :
+       {"--config", "--profile", "--set", "--out", "--picture", "--print-config"})
+    CHECK(help.out.find(option) != std::string::npos);
+}

@@ -1,0 +1,158 @@
+#include "terrain/layouts.h"
+
+#include <catch2/catch.hpp>
+
+#include <cstring>
+
+#include "core/config.h"
+
+using namespace mtac::terrain;
+
+namespace {
+
+TerrainConfig Config(const std::string& yaml) {
+  return mtac::config::LoadFromText<TerrainConfig>(yaml, "test.yaml");
+}
+
+const char* kGeneralist = R"(
+curriculum:
+  num_rows: 10
+  num_cols: 20
+  families:
+    - {family: slope_pit, proportion: 0.05}
+    - {family: slope_pyramid, proportion: 0.05}
+    - {family: rough_slope, proportion: 0.1}
+    - {family: stairs_pit, proportion: 0.35}
+    - {family: stairs_pyramid, proportion: 0.25}
+    - {family: discrete_obstacles, proportion: 0.2}
+)";
+
+}  // namespace
+
+TEST_CASE("The generalist columns follow legged_gym's proportions", "[terrain][layout]") {
+  const auto columns = CurriculumColumnFamilies(Config(kGeneralist).curriculum);
+  REQUIRE(columns.size() == 20);
+  CHECK(columns[0] == "slope_pit");
+  CHECK(columns[1] == "slope_pyramid");
+  CHECK(columns[2] == "rough_slope");
+  CHECK(columns[3] == "rough_slope");
+  for (int j = 4; j <= 10; ++j) CHECK(columns[j] == "stairs_pit");
+  for (int j = 11; j <= 15; ++j) CHECK(columns[j] == "stairs_pyramid");
+  for (int j = 16; j <= 19; ++j) CHECK(columns[j] == "discrete_obstacles");
+}
+
+TEST_CASE("A curriculum has 1300 x 1300 cells, difficulty row / 10 and spawn origins",
+          "[terrain][layout]") {
+  const TerrainMap map =
+      BuildTerrain(Config("curriculum: {families: [{family: stairs_pyramid, proportion: 1}]}"));
+  CHECK(map.heightfield.nx == 1300);
+  CHECK(map.heightfield.ny == 1300);
+  CHECK(map.heightfield.origin_x_m == Approx(-25.0));
+  REQUIRE(map.tiles.size() == 100);
+  const Tile& t = map.tiles[5 * 10 + 3];
+  CHECK(t.row == 5);
+  CHECK(t.col == 3);
+  CHECK(t.difficulty == 0.5);
+  CHECK(t.bounds_m == std::array<double, 4>{40.0, 48.0, 24.0, 32.0});
+  // Spawn origin: tile centre, z = highest point of the central 2 m x 2 m = the 1.26 m platform.
+  CHECK(t.origin_m[0] == 44.0);
+  CHECK(t.origin_m[1] == 28.0);
+  CHECK(t.origin_m[2] == Approx(1.26));
+  CHECK(HeightAt(map.heightfield, 44.0, 28.0) == Approx(1.26));
+  CHECK(t.parameters == "step_height_m=0.14 step_width_m=0.3 platform_size_m=3");
+  CHECK(map.tiles[0].difficulty == 0.0);
+  CHECK(map.tiles[99].difficulty == 0.9);  // never reaches 1 (facts 1.2)
+}
+
+TEST_CASE("Same seed gives identical heights; another seed changes bumps but not stairs",
+          "[terrain][determinism]") {
+  const char* mixed =
+      "curriculum: {num_rows: 3, num_cols: 2, families: [{family: bumps, proportion: 0.5}, "
+      "{family: stairs_pit, proportion: 0.5}]}\nseed: ";
+  const TerrainMap a = BuildTerrain(Config(std::string(mixed) + "1"));
+  const TerrainMap b = BuildTerrain(Config(std::string(mixed) + "1"));
+  const TerrainMap c = BuildTerrain(Config(std::string(mixed) + "2"));
+  REQUIRE(a.heightfield.height_m.size() == b.heightfield.height_m.size());
+  CHECK(std::memcmp(a.heightfield.height_m.data(), b.heightfield.height_m.data(),
+                    a.heightfield.height_m.size() * sizeof(float)) == 0);
+  const auto& f = a.heightfield;
+  bool bumps_differ = false;
+  bool stairs_differ = false;
+  for (int ix = 0; ix < f.nx; ++ix)
+    for (int iy = 0; iy < f.ny; ++iy) {
+      const double y = f.origin_y_m + iy * f.cell_size_m;
+      const bool differs = a.heightfield.at(ix, iy) != c.heightfield.at(ix, iy);
+      if (y >= 0.0 && y < 8.0) bumps_differ |= differs;
+      if (y >= 8.0 && y < 16.0) stairs_differ |= differs;
+    }
+  CHECK(bumps_differ);
+  CHECK_FALSE(stairs_differ);
+}
+
+TEST_CASE("Evaluation rows: 1 x 5 rows with section difficulty s * k / 5 and finish lines",
+          "[terrain][eval]") {
+  const TerrainMap map = BuildTerrain(Config(R"(
+layout: eval_rows
+raster: {border_size_m: 5}
+eval_rows:
+  types: [{name: stairs, family: stairs_pyramid}, {name: steps, family: discrete_obstacles}]
+  difficulty_scales: [0.5, 1.0]
+  num_realizations: 2
+)"));
+  REQUIRE(map.courses.size() == 8);  // 2 types x 2 scales x 2 realizations
+  CHECK(map.num_rows == 5);
+  CHECK(map.num_cols == 8);
+  const Course& c = map.courses[2];  // stairs, s = 1.0, realization 0
+  CHECK(c.terrain_type == "stairs");
+  CHECK(c.difficulty_scale == 1.0);
+  CHECK(c.name == "stairs_s1_r0");
+  CHECK(c.start_m[0] == -2.0);
+  CHECK(c.finish_x_m == 40.0);
+  CHECK(c.y_min_m == 16.0);
+  CHECK(c.y_max_m == 24.0);
+  for (int k = 0; k < 5; ++k) {
+    CHECK(map.tiles[k * 8 + 2].difficulty == Approx(1.0 * (k + 1) / 5));
+    CHECK(map.tiles[k * 8 + 0].difficulty == Approx(0.5 * (k + 1) / 5));
+  }
+  // Realizations of a random type differ; scales of one realization share the block layout.
+  const auto& f = map.heightfield;
+  const auto tile_sum = [&](int course, int section) {
+    double s = 0;
+    for (double x = section * 8 + 0.05; x < section * 8 + 8; x += 0.1)
+      for (double y = course * 8 + 0.05; y < course * 8 + 8; y += 0.1)
+        s += std::abs(HeightAt(f, x, y));
+    return s;
+  };
+  CHECK(tile_sum(4, 2) != tile_sum(5, 2));  // steps s0.5 r0 vs r1
+}
+
+TEST_CASE("Test maps draw families and difficulties within range, reproducibly",
+          "[terrain][test_map]") {
+  const auto config = Config(
+      "layout: test_map\nraster: {border_size_m: 5}\ntest_map: {num_maps: 3, num_sections: 4, "
+      "difficulty_range: [0.3, 0.6]}\n");
+  const TerrainMap a = BuildTerrain(config);
+  const TerrainMap b = BuildTerrain(config);
+  REQUIRE(a.courses.size() == 3);
+  REQUIRE(a.tiles.size() == 12);
+  for (size_t i = 0; i < a.tiles.size(); ++i) {
+    CHECK(a.tiles[i].difficulty >= 0.3);
+    CHECK(a.tiles[i].difficulty <= 0.6);
+    CHECK(a.tiles[i].family == b.tiles[i].family);
+  }
+  CHECK(a.courses[1].finish_x_m == 32.0);
+}
+
+TEST_CASE("Cross-field config errors are reported", "[terrain][config]") {
+  CHECK_THROWS_WITH(Config("curriculum: {families: [{family: bumps, proportion: 0.5}]}"),
+                    "test.yaml: curriculum.families: expected proportions summing to 1, got 0.5");
+  CHECK_THROWS_WITH(
+      Config("curriculum: {families: [{family: lava, proportion: 1}]}"),
+      Catch::StartsWith("test.yaml: curriculum.families[0].family: expected one of {flat,"));
+  CHECK_THROWS_WITH(
+      Config(
+          "layout: test_map\nraster: {border_size_m: 5}\ntest_map: {difficulty_range: [0.8, 0.2]}"),
+      "test.yaml: test_map.difficulty_range: expected [low, high] with low <= high");
+  CHECK_THROWS_WITH(Config("layout: eval_rows\nraster: {border_size_m: 1}"),
+                    Catch::StartsWith("test.yaml: raster.border_size_m: expected at least"));
+}
