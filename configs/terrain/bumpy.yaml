@@ -4,8 +4,7 @@
 seed: 1
 layout: curriculum
 curriculum:
-  num_rows: 10
-  num_cols: 10
+  # num_rows and num_cols keep their defaults (10 x 10) so that profiles can change them.
   families:
     - {family: bumps, proportion: 1.0}
 family_params:

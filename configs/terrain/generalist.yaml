@@ -4,8 +4,7 @@
 seed: 1
 layout: curriculum
 curriculum:
-  num_rows: 10
-  num_cols: 20
+  num_cols: 20   # num_rows keeps its default (10)
   families:
     - {family: slope_pit, proportion: 0.05}
     - {family: slope_pyramid, proportion: 0.05}

@@ -4,8 +4,7 @@
 seed: 1
 layout: curriculum
 curriculum:
-  num_rows: 10
-  num_cols: 10
+  # num_rows and num_cols keep their defaults (10 x 10) so that profiles can change them.
   families:
     - {family: stairs_pyramid, proportion: 0.5}
     - {family: stairs_pit, proportion: 0.5}

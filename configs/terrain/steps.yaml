@@ -3,7 +3,6 @@
 seed: 1
 layout: curriculum
 curriculum:
-  num_rows: 10
-  num_cols: 10
+  # num_rows and num_cols keep their defaults (10 x 10) so that profiles can change them.
   families:
     - {family: discrete_obstacles, proportion: 1.0}
