@@ -27,7 +27,7 @@ TEST_CASE("Gaussian log-probability, entropy and rsl_rl's KL", "[gaussian]") {
 
 TEST_CASE("Gaussian log-probability gradient matches finite differences", "[gaussian]") {
   const int n = 3;
-  const std::vector<float> action = {0.3f, -1.2f, 2.0f};
+  const std::vector<float> action = {0.3f, -1.2f, 2.3f};
   std::vector<float> mean = {0.1f, 0.4f, 1.1f};
   std::vector<float> std = {0.7f, 1.3f, 0.9f};
   std::vector<float> d_mean(n, 0.0f);

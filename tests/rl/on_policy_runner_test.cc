@@ -34,24 +34,41 @@ bool BitIdentical(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
+// Mean return per environment of the deterministic policy (the action mean) over one episode
+// length on fresh environments from `seed`.
+double EvaluatePolicy(Ppo& ppo, uint64_t seed) {
+  PointMassEnv env(64, seed);
+  const int n = env.num_envs();
+  std::vector<float> obs(n * PointMassEnv::kObservationSize),
+      actions(n * PointMassEnv::kActionSize);
+  std::vector<float> rewards(n);
+  std::vector<uint8_t> dones(n), time_outs(n);
+  env.GetObservations(obs);
+  double total = 0.0;
+  for (int t = 0; t < PointMassEnv::kEpisodeLength; ++t) {
+    ppo.ComputeActionMeans(obs.data(), n, actions.data());
+    env.Step(actions, {obs, rewards, dones, time_outs});
+    for (float r : rewards) total += r;
+  }
+  return total / n;
+}
+
 TEST_CASE("PPO solves the point-mass task", "[runner]") {
-  // Random actions (the initial policy) score about RANDOM per 50-step episode; reaching and
-  // holding the goal scores up to about 45.
+  // An episode scores at most 50 (1 per step at the goal). The initial deterministic policy
+  // scores about 8 here; the threshold 40 needs the goal reached within about ten steps and held.
   PointMassEnv env(64, 5);
   OnPolicyRunner runner(SmallConfig(), env, 5, 2);
-  const IterationStats first = runner.RunIteration();
+  const double before = EvaluatePolicy(runner.ppo(), 1234);
   IterationStats stats;
-  for (int i = 1; i < 150; ++i) {
-    stats = runner.RunIteration();
-    if (i % 10 == 0)
-      WARN("it " << stats.iteration << " ret " << stats.mean_episode_return << " len "
-                 << stats.mean_episode_length << " std " << stats.mean_action_std << " lr "
-                 << stats.update.learning_rate << " kl " << stats.update.mean_kl << " vl "
-                 << stats.update.mean_value_loss);
-  }
-  CHECK(stats.iteration == 150);
-  CHECK(stats.mean_episode_return > 30.0);
-  CHECK(first.mean_episode_return < 20.0);
+  for (int i = 0; i < 100; ++i) stats = runner.RunIteration();
+  const double after = EvaluatePolicy(runner.ppo(), 1234);
+  WARN("before " << before << " after " << after << " train " << stats.mean_episode_return);
+  CHECK(before < 15.0);
+  CHECK(after > 40.0);
+  CHECK(stats.iteration == 100);
+  CHECK(stats.mean_episode_return > 38.0);
+  CHECK(stats.mean_episode_length == 50.0);
+  CHECK(stats.update.num_gradient_steps == 20);
   CHECK(stats.collection_time_s > 0.0);
   CHECK(stats.learning_time_s > 0.0);
 }

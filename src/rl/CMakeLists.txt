@@ -1,0 +1,22 @@
+# mtac::rl: networks, Gaussian policy, Adam, rollout storage, GAE, PPO, checkpoints and the
+# built-in point-mass task. Depends on mtac_core, Eigen and the header-only env interface.
+add_library(mtac_rl STATIC
+  activation.cc
+  actor_critic.cc
+  adam.cc
+  checkpoint.cc
+  episode_stats.cc
+  gae.cc
+  gaussian.cc
+  mlp.cc
+  on_policy_runner.cc
+  ppo.cc
+  ppo_loss.cc
+  ppo_shard.cc
+  rollout_storage.cc
+  thread_pool.cc
+  tasks/point_mass_env.cc)
+find_package(Threads REQUIRED)
+target_link_libraries(mtac_rl PUBLIC mtac_core mtac_env_api Eigen3::Eigen Threads::Threads)
+mtac_warnings(mtac_rl)
+mtac_ndebug(mtac_rl)

@@ -1,0 +1,33 @@
+#pragma once
+// PPO checkpoints as HDF5 artifacts, schema "mtac.checkpoint" version 1
+// (docs/checkpoint_schema.md): actor, critic and std parameters, Adam moments and step, learning
+// rate, every random stream of the learner and the iteration counter. Loading into a learner built
+// from the same config restores it bit for bit; a checkpoint whose networks differ from the
+// learner's, or a truncated or foreign file, is an mtac::Error of one line naming the file and the
+// dataset.
+
+#include <filesystem>
+
+#include "core/provenance.h"
+#include "rl/actor_critic.h"
+#include "rl/on_policy_runner.h"
+
+namespace mtac::rl {
+
+inline constexpr char kCheckpointSchema[] = "mtac.checkpoint";
+inline constexpr int64_t kCheckpointSchemaVersion = 1;
+
+// Writes the runner's learning state atomically (PATH.tmp, then rename). `header` supplies the
+// stage, stage version, resolved config, seed and inputs; schema and version are set here.
+void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& path,
+                    ArtifactHeader header);
+
+// Restores the learning state saved by SaveCheckpoint into a runner built with the same network
+// shapes and num_work_shards. Running episode statistics restart from zero.
+void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner);
+
+// Reads only the network parameters and std of a checkpoint into `model` (for inference), with
+// the same shape checks.
+void LoadPolicyParameters(const std::filesystem::path& path, ActorCritic& model);
+
+}  // namespace mtac::rl

@@ -1,0 +1,37 @@
+#pragma once
+// Returns and lengths of completed episodes, tracked per environment from the raw rewards (before
+// time-out bootstrapping) and kept for the last kWindow episodes, as rsl_rl's OnPolicyRunner.
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace mtac::rl {
+
+class EpisodeStats {
+ public:
+  static constexpr int kWindow = 100;
+
+  explicit EpisodeStats(int num_envs) : returns_(num_envs, 0.0), lengths_(num_envs, 0) {}
+
+  // Adds one step's rewards (num_envs) and closes the episodes flagged in dones (num_envs).
+  void Record(const float* rewards, const uint8_t* dones);
+  // Forgets running episodes (after a reset or a checkpoint load); keeps the window.
+  void ResetRunning();
+
+  // Means over the window; 0 when no episode has ended yet.
+  double mean_return() const;
+  double mean_length() const;
+  int window_size() const { return static_cast<int>(window_returns_.size()); }
+  // Episodes completed since construction.
+  int64_t num_completed() const { return num_completed_; }
+
+ private:
+  std::vector<double> returns_;
+  std::vector<int64_t> lengths_;
+  std::deque<double> window_returns_;
+  std::deque<double> window_lengths_;
+  int64_t num_completed_ = 0;
+};
+
+}  // namespace mtac::rl

@@ -1,0 +1,63 @@
+#include "rl/on_policy_runner.h"
+
+#include <chrono>
+
+namespace mtac::rl {
+
+namespace {
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+OnPolicyRunner::OnPolicyRunner(const PpoConfig& config, env::VecEnv& env, uint64_t seed,
+                               int num_threads)
+    : env_(env),
+      ppo_(config, env.num_envs(), env.observation_size(), env.action_size(), seed, num_threads),
+      episode_stats_(env.num_envs()),
+      time_outs_(env.num_envs(), 0) {
+  env_.Reset();
+}
+
+void OnPolicyRunner::Collect() {
+  RolloutStorage& storage = ppo_.storage();
+  const int num_envs = storage.num_envs();
+  const int obs_size = storage.observation_size();
+  const size_t obs_count = static_cast<size_t>(num_envs) * obs_size;
+  const size_t act_count = static_cast<size_t>(num_envs) * storage.action_size();
+  env_.GetObservations({storage.observation(0), obs_count});
+  for (int t = 0; t < storage.num_steps(); ++t) {
+    const int64_t row0 = static_cast<int64_t>(t) * num_envs;
+    ppo_.Act(t);
+    float* next_obs = t + 1 < storage.num_steps() ? storage.observation(row0 + num_envs)
+                                                  : storage.last_observations_.data();
+    env::StepOutput out{{next_obs, obs_count},
+                        {storage.rewards_.data() + row0, static_cast<size_t>(num_envs)},
+                        {storage.dones_.data() + row0, static_cast<size_t>(num_envs)},
+                        {time_outs_.data(), time_outs_.size()}};
+    env_.Step({storage.action(row0), act_count}, out);
+    episode_stats_.Record(storage.rewards_.data() + row0, storage.dones_.data() + row0);
+    ppo_.ProcessTimeOuts(t, time_outs_.data());
+  }
+}
+
+IterationStats OnPolicyRunner::RunIteration() {
+  const auto collection_start = std::chrono::steady_clock::now();
+  Collect();
+  IterationStats stats;
+  stats.collection_time_s = SecondsSince(collection_start);
+  const auto learning_start = std::chrono::steady_clock::now();
+  ppo_.ComputeReturns();
+  stats.update = ppo_.Update();
+  stats.learning_time_s = SecondsSince(learning_start);
+  stats.iteration = ++iteration_;
+  stats.mean_episode_return = episode_stats_.mean_return();
+  stats.mean_episode_length = episode_stats_.mean_length();
+  stats.episodes_in_window = episode_stats_.window_size();
+  stats.mean_action_std = ppo_.model().mean_action_std();
+  stats.steps_per_s = static_cast<double>(ppo_.storage().num_transitions()) /
+                      (stats.collection_time_s + stats.learning_time_s);
+  return stats;
+}
+
+}  // namespace mtac::rl

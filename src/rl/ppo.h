@@ -1,0 +1,110 @@
+#pragma once
+// rsl_rl's PPO algorithm (v1.0.2) on one process: the actor-critic, its Adam optimiser, the
+// rollout storage and the update. The environment loop lives in OnPolicyRunner; this class only
+// sees observations, actions and rewards in its storage, so it is driven directly in tests and
+// benchmarks. Batched work is split into config.num_work_shards fixed parts run on a thread
+// pool; results are bit-identical for any thread count.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/rng.h"
+#include "rl/actor_critic.h"
+#include "rl/adam.h"
+#include "rl/ppo_config.h"
+#include "rl/ppo_shard.h"
+#include "rl/rollout_storage.h"
+#include "rl/thread_pool.h"
+
+namespace mtac::rl {
+
+// Means over all gradient steps of one Update().
+struct UpdateStats {
+  double mean_surrogate_loss = 0.0;
+  double mean_value_loss = 0.0;
+  double mean_entropy = 0.0;   // of the policy, per sample (summed over actions)
+  double mean_kl = 0.0;        // minibatch KL before each step
+  double learning_rate = 0.0;  // after the last step
+  int num_gradient_steps = 0;
+};
+
+// The loss terms of one minibatch (means over its samples) and its KL before the step.
+struct MinibatchLoss {
+  double surrogate = 0.0;
+  double value = 0.0;
+  double entropy = 0.0;
+  double kl = 0.0;
+  // surrogate + value_loss_coef * value - entropy_coef * entropy, the loss that is minimised.
+  double Total(const PpoConfig& config) const {
+    return surrogate + config.value_loss_coef * value - config.entropy_coef * entropy;
+  }
+};
+
+class Ppo {
+ public:
+  // Streams: MakeRng(seed, "actor_init"), "critic_init", "minibatch_permutation", and
+  // ("action_noise", shard) for each shard.
+  Ppo(const PpoConfig& config, int num_envs, int observation_size, int action_size, uint64_t seed,
+      int num_threads);
+
+  // Collection, step `step`: reads storage observations of that step, writes actions (the
+  // ones to apply), means, log-probabilities and values.
+  void Act(int step);
+  // Time-out bootstrapping for step `step`: r += gamma V(s_t) where time_outs is 1.
+  void ProcessTimeOuts(int step, const uint8_t* time_outs);
+  // V(s_T) of storage.last_observations_, GAE returns and normalised advantages.
+  void ComputeReturns();
+  // num_learning_epochs x num_mini_batches gradient steps over the stored rollout.
+  UpdateStats Update();
+
+  // gradient() <- d MinibatchLoss::Total / d params for the samples storage rows
+  // indices[0, minibatch_size), computed by all shards and reduced; returns the loss terms.
+  MinibatchLoss ComputeMinibatchGradient(const int64_t* indices, int minibatch_size);
+  // The summed gradient of the last ComputeMinibatchGradient, flat parameter layout.
+  const float* gradient() const { return gradient_.data(); }
+
+  // Deterministic actions (the policy mean) for `count` rows of observations, for inference;
+  // uses shard 0's workspace, so count <= workspace rows is processed in chunks.
+  void ComputeActionMeans(const float* observations, int count, float* actions);
+
+  const PpoConfig& config() const { return config_; }
+  RolloutStorage& storage() { return storage_; }
+  const RolloutStorage& storage() const { return storage_; }
+  ActorCritic& model() { return model_; }
+  const ActorCritic& model() const { return model_; }
+  Adam& optimizer() { return optimizer_; }
+  const Adam& optimizer() const { return optimizer_; }
+  double learning_rate() const { return learning_rate_; }
+  void set_learning_rate(double lr) { learning_rate_ = lr; }
+  int num_shards() const { return static_cast<int>(shards_.size()); }
+  Rng& permutation_rng() { return permutation_rng_; }
+  const Rng& permutation_rng() const { return permutation_rng_; }
+  Rng& action_noise_rng(int shard) { return shards_[shard]->action_noise_rng(); }
+  const Rng& action_noise_rng(int shard) const { return shards_[shard]->action_noise_rng(); }
+  int num_threads() const { return pool_.num_threads(); }
+
+ private:
+  // Rows [first, first + count) of shard `shard` when `total` rows are split into shards.
+  void ShardRange(int shard, int64_t total, int64_t& first, int64_t& count) const;
+  // The one place where shard gradients and loss sums are combined (in shard order) into
+  // gradient_ and the returned sums; a data-parallel version would all-reduce here.
+  LossSums ReduceShardResults();
+
+  PpoConfig config_;
+  ActorCritic model_;
+  Adam optimizer_;
+  RolloutStorage storage_;
+  double learning_rate_ = 0.0;
+  Rng permutation_rng_;
+  std::vector<std::unique_ptr<PpoShard>> shards_;
+  ThreadPool pool_;
+  AlignedFloats gradient_;            // summed gradient, flat parameter layout
+  std::vector<int64_t> permutation_;  // (num_mini_batches * minibatch_size)
+};
+
+// ActorCriticShape from the config's network settings and the environment's sizes.
+ActorCriticShape MakeActorCriticShape(const PpoConfig& config, int observation_size,
+                                      int action_size);
+
+}  // namespace mtac::rl
