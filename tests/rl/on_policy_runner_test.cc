@@ -62,7 +62,6 @@ TEST_CASE("PPO solves the point-mass task", "[runner]") {
   IterationStats stats;
   for (int i = 0; i < 100; ++i) stats = runner.RunIteration();
   const double after = EvaluatePolicy(runner.ppo(), 1234);
-  WARN("before " << before << " after " << after << " train " << stats.mean_episode_return);
   CHECK(before < 15.0);
   CHECK(after > 40.0);
   CHECK(stats.iteration == 100);
