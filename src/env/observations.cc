@@ -1,0 +1,50 @@
+#include "env/observations.h"
+
+#include <algorithm>
+
+namespace mtac::env {
+namespace {
+
+// Writes value * scale + noise, clipped, and advances `i`.
+struct Writer {
+  const ObservationConfig& config;
+  Rng& rng;
+  std::span<float> out;
+  size_t i = 0;
+  void Put(double value, double scale, double noise_level) {
+    double v = value * scale;
+    if (config.noise.add_noise && noise_level > 0.0)
+      v += rng.Uniform(-1.0, 1.0) * config.noise.noise_level * noise_level * scale;
+    out[i++] =
+        static_cast<float>(std::clamp(v, -config.clip_observations, config.clip_observations));
+  }
+};
+
+}  // namespace
+
+void WriteProprioceptiveObservation(const ObservationConfig& config, const ProprioceptiveInputs& in,
+                                    Rng& rng, std::span<float> out) {
+  const ObservationScales& s = config.scales;
+  const ObservationNoise& n = config.noise;
+  Writer w{config, rng, out};
+  for (int k = 0; k < 3; ++k) w.Put(in.v_GB_B[k], s.lin_vel, n.lin_vel);
+  for (int k = 0; k < 3; ++k) w.Put(in.w_GB_B[k], s.ang_vel, n.ang_vel);
+  for (int k = 0; k < 3; ++k) w.Put(in.g_B[k], 1.0, n.gravity);
+  w.Put(in.command.lin_vel_x_mps, s.lin_vel, 0.0);
+  w.Put(in.command.lin_vel_y_mps, s.lin_vel, 0.0);
+  w.Put(in.command.ang_vel_yaw_rad_per_s, s.ang_vel, 0.0);
+  for (double q : in.joint_pos_minus_default_rad) w.Put(q, s.dof_pos, n.dof_pos);
+  for (double qd : in.joint_vel_rad_per_s) w.Put(qd, s.dof_vel, n.dof_vel);
+  for (float a : in.last_action) w.Put(a, 1.0, 0.0);
+}
+
+void WriteHeightObservation(const ObservationConfig& config, double base_z_m,
+                            std::span<const double> ground_height_m, Rng& rng,
+                            std::span<float> out) {
+  Writer w{config, rng, out};
+  for (double h : ground_height_m)
+    w.Put(std::clamp(base_z_m - 0.5 - h, -1.0, 1.0), config.scales.height_measurements,
+          config.noise.height_measurements);
+}
+
+}  // namespace mtac::env

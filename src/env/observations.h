@@ -1,0 +1,94 @@
+#pragma once
+// The proprioceptive observation of facts section 2.2, with its scales, uniform noise and clip:
+//   [0, 3)   v_GB_B * lin_vel           [3, 6)  w_GB_B * ang_vel     [6, 9) g_B (projected gravity)
+//   [9, 12)  (cmd v_x, v_y) * lin_vel, cmd yaw rate * ang_vel
+//   [12, 12 + n)      (q - q_default) * dof_pos
+//   [12 + n, 12 + 2n) qd * dof_vel
+//   [12 + 2n, 12 + 3n) previous action (unscaled)
+// then, for perceptive variants, clip(z_base - 0.5 - h, -1, 1) * height_measurements per sample.
+// Noise is uniform in [-1, 1] * noise_level * level_i * scale_i, added after scaling.
+
+#include <span>
+
+#include <Eigen/Core>
+
+#include "core/config.h"
+#include "core/rng.h"
+#include "env/commands.h"
+
+namespace mtac::env {
+
+struct ObservationScales {
+  double lin_vel = 2.0;
+  double ang_vel = 0.25;
+  double dof_pos = 1.0;
+  double dof_vel = 0.05;
+  double height_measurements = 5.0;
+  template <class V>
+  void Visit(V& v) {
+    v("lin_vel", lin_vel);
+    v("ang_vel", ang_vel);
+    v("dof_pos", dof_pos);
+    v("dof_vel", dof_vel);
+    v("height_measurements", height_measurements);
+  }
+};
+
+struct ObservationNoise {
+  bool add_noise = true;
+  double noise_level = 1.0;
+  double lin_vel = 0.1;
+  double ang_vel = 0.2;
+  double gravity = 0.05;
+  double dof_pos = 0.01;
+  double dof_vel = 1.5;
+  double height_measurements = 0.1;
+  template <class V>
+  void Visit(V& v) {
+    v("add_noise", add_noise);
+    v("noise_level", noise_level, config::Check::NonNegative());
+    v("lin_vel", lin_vel, config::Check::NonNegative());
+    v("ang_vel", ang_vel, config::Check::NonNegative());
+    v("gravity", gravity, config::Check::NonNegative());
+    v("dof_pos", dof_pos, config::Check::NonNegative());
+    v("dof_vel", dof_vel, config::Check::NonNegative());
+    v("height_measurements", height_measurements, config::Check::NonNegative());
+  }
+};
+
+struct ObservationConfig {
+  ObservationScales scales;
+  ObservationNoise noise;
+  double clip_observations = 100.0;
+  template <class V>
+  void Visit(V& v) {
+    v("scales", scales);
+    v("noise", noise);
+    v("clip_observations", clip_observations, config::Check::Positive());
+  }
+};
+
+// Size of the proprioceptive part for n joints: 12 + 3 n (48 for ANYmal C).
+inline int ProprioceptiveSize(int num_dofs) { return 12 + 3 * num_dofs; }
+
+struct ProprioceptiveInputs {
+  Eigen::Vector3d v_GB_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_GB_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d g_B = Eigen::Vector3d(0, 0, -1);
+  Command command;
+  std::span<const double> joint_pos_minus_default_rad;  // (n)
+  std::span<const double> joint_vel_rad_per_s;          // (n)
+  std::span<const float> last_action;                   // (n)
+};
+
+// Writes the proprioceptive observation into out (ProprioceptiveSize(n) values). `rng` draws the
+// noise when config.noise.add_noise is on.
+void WriteProprioceptiveObservation(const ObservationConfig& config, const ProprioceptiveInputs& in,
+                                    Rng& rng, std::span<float> out);
+
+// Appends height samples: out[i] = clip(base_z - 0.5 - ground_height[i], -1, 1) * scale (+ noise).
+void WriteHeightObservation(const ObservationConfig& config, double base_z_m,
+                            std::span<const double> ground_height_m, Rng& rng,
+                            std::span<float> out);
+
+}  // namespace mtac::env
