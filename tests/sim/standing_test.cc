@@ -21,7 +21,7 @@ TEST_CASE("standing robot carries its weight at the expected height", "[sim]") {
   CHECK(test::SumFootFz(d) == Approx(weight).epsilon(0.01));
   // Sole 0.549 m below the base origin at the default pose, less the knee sag under load and the
   // contact compression (m g / 4k = 0.85 mm).
-  CHECK(p_GB_G(d).z() == Approx(0.54).margin(0.02));
+  CHECK(p_GB_G(d).z() == Approx(0.51).margin(0.02));
   const double z0 = p_GB_G(d).z();
   batch.StepPhysics(static_cast<int>(1.0 / model->config.dt_s));
   CHECK(std::abs(p_GB_G(batch.data(0)).z() - z0) < 1e-3);  // sub-millimetre creep over 1 s

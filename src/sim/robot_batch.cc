@@ -1,0 +1,102 @@
+#include "sim/robot_batch.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "sim/physics_step.h"
+
+namespace mtac::sim {
+
+struct RobotBatch::Worker {
+  std::vector<std::unique_ptr<SimbodyInstance>> instances;  // one per added mass in use
+  std::vector<SimbodyInstance*> robot_instance;             // per robot of this chunk
+  StepScratch scratch;
+};
+
+RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
+                       int num_robots, int num_threads)
+    : model_(std::move(model)), field_(field), pool_(std::max(1, std::min(num_threads, std::max(1, num_robots)))) {
+  ThrowUnless(num_robots > 0, "sim batch: expected a positive number of robots, got " +
+                                  std::to_string(num_robots));
+  ThrowUnless(field_ != nullptr && field_->nx > 0 && field_->ny > 0,
+              "sim batch: expected a non-empty terrain heightfield");
+  data_.reserve(num_robots);
+  for (int i = 0; i < num_robots; ++i) data_.push_back(MakeRobotData(*model_));
+  const int threads = pool_.num_threads();
+  for (int w = 0; w <= threads; ++w) chunk_begin_.push_back(static_cast<int>(static_cast<long>(num_robots) * w / threads));
+  for (int w = 0; w < threads; ++w) {
+    auto worker = std::make_unique<Worker>();
+    worker->scratch = MakeStepScratch(*model_);
+    workers_.push_back(std::move(worker));
+    SimbodyInstance& base = InstanceFor(*workers_.back(), 0.0);
+    workers_.back()->robot_instance.assign(chunk_begin_[w + 1] - chunk_begin_[w], &base);
+  }
+}
+
+RobotBatch::~RobotBatch() = default;
+
+SimbodyInstance& RobotBatch::InstanceFor(Worker& worker, double added_mass_kg) {
+  for (auto& inst : worker.instances)
+    if (inst->added_base_mass_kg == added_mass_kg) return *inst;
+  worker.instances.push_back(BuildSimbodyInstance(*model_, added_mass_kg));
+  return *worker.instances.back();
+}
+
+void RobotBatch::SetAction(int robot, const double* action) {
+  sim::SetAction(*model_, action, data_[robot]);
+}
+
+void RobotBatch::Step() { StepPhysics(model_->config.decimation); }
+
+void RobotBatch::StepPhysics(int num_steps) {
+  auto job = [&](int w) {
+    Worker& worker = *workers_[w];
+    for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
+      SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
+      for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *field_, inst, worker.scratch, data_[i]);
+    }
+  };
+  pool_.Run(job);
+}
+
+void RobotBatch::SetInitialState(int robot, const InitialState& state) {
+  sim::SetInitialState(*model_, state, data_[robot]);
+}
+
+void RobotBatch::Reset(int robot) { ResetRobot(*model_, data_[robot]); }
+
+void RobotBatch::SetFriction(int robot, double friction) {
+  ThrowUnless(friction >= 0.0, "sim batch: friction must be non-negative, got " + std::to_string(friction));
+  data_[robot].friction = friction;
+}
+
+void RobotBatch::SetAddedBaseMass(int robot, double added_mass_kg) {
+  const double step = model_->config.added_mass_step_kg;
+  const double quantised = step * std::round(added_mass_kg / step);
+  ThrowUnless(quantised > -model_->description.bodies[0].mass.mass_kg,
+              "sim batch: added base mass " + std::to_string(added_mass_kg) +
+                  " kg leaves the base without mass");
+  int w = 0;
+  while (robot >= chunk_begin_[w + 1]) ++w;
+  workers_[w]->robot_instance[robot - chunk_begin_[w]] = &InstanceFor(*workers_[w], quantised);
+  data_[robot].added_base_mass_kg = quantised;
+  data_[robot].delassus_age = 1 << 30;
+}
+
+void RobotBatch::SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_mps) {
+  data_[robot].u[3] = vx_mps;
+  data_[robot].u[4] = vy_mps;
+}
+
+size_t RobotBatch::ApproxBytesPerRobot() const {
+  const RobotData& d = data_[0];
+  size_t bytes = sizeof(RobotData) +
+                 sizeof(double) * (d.q.capacity() + d.u.capacity() + d.q_initial.capacity() +
+                                   d.u_initial.capacity() + d.joint_target_rad.capacity()) +
+                 sizeof(Vec3) * (d.body_contact_force_G.capacity() +
+                                 d.foot_contact_force_G.capacity() + d.p_GF_G.capacity());
+  return bytes;
+}
+
+}  // namespace mtac::sim

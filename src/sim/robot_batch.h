@@ -1,0 +1,72 @@
+#pragma once
+// A batch of N robots of one model on one terrain heightfield, stepped in parallel. Robots are
+// split into contiguous chunks, one per thread; each thread owns its own Simbody Systems (one per
+// added-base-mass value in use) and scratch, so a robot's trajectory is bit-identical for any
+// thread count. Step() allocates nothing.
+//
+//   auto model = std::make_shared<const RobotModel>(LoadRobotModel(config));
+//   RobotBatch batch(model, &heightfield, 1024, 2);
+//   batch.SetInitialState(i, state);        // or leave the default standing drop from 0.6 m
+//   batch.SetAction(i, action);            // num_dofs values in DOF order
+//   batch.Step();                          // one control step = decimation physics steps
+//   const RobotData& d = batch.data(i);    // q, u, contact forces (robot_data.h accessors)
+
+#include <memory>
+#include <vector>
+
+#include "sim/robot_data.h"
+#include "sim/robot_model.h"
+#include "sim/thread_pool.h"
+#include "terrain/heightfield.h"
+
+namespace mtac::sim {
+
+struct SimbodyInstance;
+
+class RobotBatch {
+ public:
+  // `field` must outlive the batch (or be replaced with SetTerrain).
+  RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
+             int num_robots, int num_threads);
+  ~RobotBatch();
+
+  int num_robots() const { return static_cast<int>(data_.size()); }
+  int num_threads() const { return pool_.num_threads(); }
+  const RobotModel& model() const { return *model_; }
+  const RobotData& data(int robot) const { return data_[robot]; }
+  void SetTerrain(const terrain::Heightfield* field) { field_ = field; }
+
+  // PD targets from an action (num_dofs values, DOF order), held until the next call.
+  void SetAction(int robot, const double* action);
+  // One control step (config.decimation physics steps) for every robot.
+  void Step();
+  // `num_steps` physics steps for every robot.
+  void StepPhysics(int num_steps);
+
+  // Initial state, restored exactly by Reset(robot).
+  void SetInitialState(int robot, const InitialState& state);
+  void Reset(int robot);
+
+  // Domain randomisation hooks (facts section 4).
+  void SetFriction(int robot, double friction);
+  // Added base mass (kg), rounded to config.added_mass_step_kg; takes effect immediately.
+  void SetAddedBaseMass(int robot, double added_mass_kg);
+  // Sets (not adds) the base's horizontal world velocity, as legged_gym's pushes do.
+  void SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_mps);
+
+  // Bytes of per-robot data plus this robot's share of the per-thread Systems and scratch.
+  size_t ApproxBytesPerRobot() const;
+
+ private:
+  struct Worker;
+  SimbodyInstance& InstanceFor(Worker& worker, double added_mass_kg);
+
+  std::shared_ptr<const RobotModel> model_;
+  const terrain::Heightfield* field_;
+  std::vector<RobotData> data_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<int> chunk_begin_;  // robots [chunk_begin_[w], chunk_begin_[w + 1]) on worker w
+  ThreadPool pool_;
+};
+
+}  // namespace mtac::sim

@@ -1,0 +1,58 @@
+#pragma once
+// The constant robot model shared by every simulated robot: the merged-body description, the
+// simulator configuration, the DOF order, the foot spheres and the contact points. Built once
+// (BuildRobotModel) and then only read, from any number of threads.
+//
+// Generalized coordinates follow Simbody's layout for this tree (checked when a System is built):
+// q = [quaternion of X_GB (w, x, y, z), p_GB_G, joint angles in body order],
+// u = [w_GB_G, v_GB_G, joint rates in body order]. "DOF order" is config.joint_names order.
+
+#include <string>
+#include <vector>
+
+#include "sim/robot_description.h"
+#include "sim/sim_params.h"
+
+namespace mtac::sim {
+
+// A sphere that can touch the terrain: a foot sphere or one sample sphere of a capsule.
+struct ContactPoint {
+  int body = 0;                   // merged body index
+  Vec3 p_BC_B = Vec3::Zero();     // sphere centre in the body frame, m
+  double radius_m = 0.0;
+  int foot = -1;                  // index into RobotModel::feet, -1 when not a foot
+};
+
+struct RobotModel {
+  RobotDescription description;
+  SimConfig config;
+  int num_joints = 0;                  // revolute joints (= num_dofs)
+  int nq = 0;                          // 7 + num_joints
+  int nu = 0;                          // 6 + num_joints
+  bool implicit_contact = true;        // config.contact.solver == "implicit"
+  std::vector<int> dof_joint;          // DOF d -> joint index (body order)
+  std::vector<double> default_joint_pos_rad;  // per joint (body order)
+  std::vector<int> feet_point;         // foot f -> index into contact_points
+  std::vector<ContactPoint> contact_points;  // feet first, then capsule samples
+  // For each body, the joint indices from the root down to the body's own joint (root: empty).
+  std::vector<std::vector<int>> body_joint_chain;
+
+  int num_dofs() const { return num_joints; }
+  int num_feet() const { return static_cast<int>(feet_point.size()); }
+  int num_bodies() const { return static_cast<int>(description.bodies.size()); }
+  static constexpr int kQBase = 7;
+  static constexpr int kUBase = 6;
+};
+
+// Builds the model from a loaded description and a validated config. Throws mtac::Error naming
+// `description.source` when a configured joint or foot link is missing.
+RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config);
+// Loads config.urdf (relative paths against `base_dir`) and builds the model.
+RobotModel LoadRobotModel(const SimConfig& config, const std::string& base_dir = ".");
+
+// Forward kinematics without Simbody: X_GB of every body for base pose X_GB0 and joint angles in
+// body order.
+std::vector<Transform> CalcBodyPoses(const RobotModel& model, const Transform& X_GB0,
+                                     const std::vector<double>& joint_pos_rad);
+
+}  // namespace mtac::sim
