@@ -8,8 +8,9 @@ target_include_directories(mtac_env_api INTERFACE ${CMAKE_SOURCE_DIR}/src)
 add_library(mtac_env STATIC
   commands.cc
   feet_air_time.cc
+  locomotion_env.cc
   observations.cc
   rewards.cc
   terrain_curriculum.cc)
-target_link_libraries(mtac_env PUBLIC mtac_env_api mtac_core)
+target_link_libraries(mtac_env PUBLIC mtac_env_api mtac_core mtac_sim mtac_terrain)
 mtac_warnings(mtac_env)

@@ -1,0 +1,115 @@
+#pragma once
+// The locomotion environment: a batch of simulated quadrupeds on one terrain, tracking velocity
+// commands (legged_gym's LeggedRobot, facts sections 1.6-4), behind the VecEnv interface.
+//
+// Per step (facts 2.8): clip actions, set PD targets, one control step of the simulator, then for
+// each robot: command resampling and heading, pushes, terminations (base contact; time-out
+// flagged separately), rewards, resets of ended episodes (curriculum, new state, new command), and
+// the observation of the (possibly new) state. Every robot draws from its own stream
+// MakeRng(seed, "env", robot), so results never depend on the thread count.
+
+#include <array>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/rng.h"
+#include "env/env_config.h"
+#include "env/feet_air_time.h"
+#include "env/rewards.h"
+#include "env/vec_env.h"
+#include "sim/robot_batch.h"
+#include "terrain/terrain_file.h"
+
+namespace mtac::env {
+
+// Sums over the steps and episodes since the last TakeStatistics().
+struct EnvStatistics {
+  long num_steps = 0;                  // robot steps
+  long num_episodes = 0;               // episodes ended (terminated or timed out)
+  long num_terminations = 0;           // episodes ended by a termination (falls)
+  double sum_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy| per robot step
+  double sum_yaw_rate_error_rad_per_s = 0.0;
+  double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step
+  double sum_terrain_level = 0.0;           // per robot step
+  long num_first_contacts = 0;              // foot touch-downs
+  double sum_swing_time_s = 0.0;            // air time of those swings
+  // Per-term reward sums of ended episodes, each divided by episode_length_s (as legged_gym logs).
+  std::array<double, kNumRewardTerms> episode_reward_terms{};
+  double episode_reward_total = 0.0;
+};
+
+class LocomotionEnv final : public VecEnv {
+ public:
+  // `terrain` may be null for config.terrain.file == "plane". Throws mtac::Error for bad sizes.
+  LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim::RobotModel> model,
+                std::shared_ptr<const terrain::TerrainMap> terrain, uint64_t seed, int num_threads);
+
+  int num_envs() const override { return config_.num_envs; }
+  int observation_size() const override { return observation_size_; }
+  int action_size() const override { return num_dofs_; }
+  void Reset() override;
+  void GetObservations(std::span<float> observations) const override;
+  void Step(std::span<const float> actions, const StepOutput& output) override;
+
+  // Fixes robot `i`'s command (evaluation, play); a fixed command is never resampled.
+  void SetFixedCommand(int i, const Command& command);
+  // Starts robot `i` at a given position (G) and yaw instead of a tile origin (evaluation).
+  void SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double yaw_rad);
+
+  EnvStatistics TakeStatistics();
+  const EnvConfig& config() const { return config_; }
+  const sim::RobotBatch& batch() const { return batch_; }
+  double dt_s() const { return dt_s_; }
+  int terrain_level(int i) const { return robots_[i].level; }
+  const Command& command(int i) const { return robots_[i].command; }
+  // Feet in contact (vertical force above the threshold) after the last step, (num_feet).
+  const std::vector<uint8_t>& foot_contacts(int i) const { return robots_[i].foot_contact; }
+  // Torques (N m, DOF order) the PD law applies at the end of the last step.
+  std::span<const double> torques(int i) const { return robots_[i].torque_Nm; }
+
+ private:
+  struct Robot {
+    Rng rng;
+    int level = 0;   // terrain row
+    int column = 0;  // terrain column
+    Eigen::Vector3d origin_G = Eigen::Vector3d::Zero();
+    Command command;
+    bool fixed_command = false;
+    bool fixed_start = false;
+    Eigen::Vector3d start_p_GB_G = Eigen::Vector3d::Zero();
+    double start_yaw_rad = 0.0;
+    long episode_step = 0;
+    std::vector<float> action, last_action;                                   // (num_dofs)
+    std::vector<double> joint_pos_rel, joint_vel, last_joint_vel, torque_Nm;  // (num_dofs)
+    std::vector<uint8_t> foot_contact;                                        // (num_feet)
+    FeetAirTime air_time;
+    std::array<double, kNumRewardTerms> episode_terms{};
+  };
+
+  void ResetRobot(int i, bool first);
+  void ResampleCommand(int i);
+  void ReadJointState(int i);
+  void WriteObservation(int i, std::span<float> row);
+  Eigen::Vector3d TileOrigin(int level, int column) const;
+
+  EnvConfig config_;
+  std::shared_ptr<const sim::RobotModel> model_;
+  std::shared_ptr<const terrain::TerrainMap> terrain_;
+  terrain::Heightfield plane_;  // used when there is no terrain file
+  sim::RobotBatch batch_;
+  uint64_t seed_;
+  int num_dofs_;
+  int observation_size_;
+  double dt_s_;
+  long max_episode_steps_;
+  long resample_interval_steps_;
+  long push_interval_steps_;
+  long global_step_ = 0;
+  std::vector<int> termination_bodies_, penalized_bodies_;
+  std::vector<Robot> robots_;
+  std::vector<float> observations_;  // (num_envs x observation_size)
+  EnvStatistics stats_;
+};
+
+}  // namespace mtac::env
