@@ -8,6 +8,7 @@ add_library(mtac_rl STATIC
   episode_stats.cc
   gae.cc
   gaussian.cc
+  gemm_rate.cc
   mlp.cc
   on_policy_runner.cc
   ppo.cc

@@ -4,6 +4,11 @@
 
 namespace mtac::rl {
 
+namespace {
+using ArrayMap = Eigen::Map<Eigen::ArrayXf>;
+using ConstArrayMap = Eigen::Map<const Eigen::ArrayXf>;
+}  // namespace
+
 Activation ParseActivation(const std::string& name) {
   if (name == "elu") return Activation::kElu;
   if (name == "relu") return Activation::kRelu;
@@ -13,35 +18,42 @@ Activation ParseActivation(const std::string& name) {
 }
 
 void AddBiasAndActivate(MatrixMap z, const float* bias, Activation activation) {
-  const ConstRowVectorMap b(bias, z.cols());
-  switch (activation) {
-    case Activation::kElu:
-      // max(x, 0) + exp(min(x, 0)) - 1 equals ELU for both signs and vectorises as one pass.
-      z = (z.rowwise() + b).cwiseMax(0.0f) +
-          ((z.rowwise() + b).array().min(0.0f).exp() - 1.0f).matrix();
-      break;
-    case Activation::kRelu:
-      z = (z.rowwise() + b).cwiseMax(0.0f);
-      break;
-    case Activation::kTanh:
-      z = (z.rowwise() + b).array().tanh().matrix();
-      break;
-    case Activation::kIdentity:
-      z.rowwise() += b;
-      break;
+  // Row by row over contiguous 1-D maps: Eigen vectorises these (its 2-D broadcast of a row
+  // vector over a row-major matrix ran about 10x slower here).
+  const Eigen::Index cols = z.cols();
+  const ConstArrayMap b(bias, cols);
+  for (Eigen::Index r = 0; r < z.rows(); ++r) {
+    ArrayMap row(z.data() + r * cols, cols);
+    switch (activation) {
+      case Activation::kElu:
+        // max(x, 0) + exp(min(x, 0)) - 1 equals ELU for both signs, in one vectorised pass.
+        row = (row + b).max(0.0f) + ((row + b).min(0.0f).exp() - 1.0f);
+        break;
+      case Activation::kRelu:
+        row = (row + b).max(0.0f);
+        break;
+      case Activation::kTanh:
+        row = (row + b).tanh();
+        break;
+      case Activation::kIdentity:
+        row += b;
+        break;
+    }
   }
 }
 
 void MultiplyByActivationSlope(MatrixMap delta, ConstMatrixMap a, Activation activation) {
+  ArrayMap d(delta.data(), delta.size());
+  const ConstArrayMap values(a.data(), a.size());
   switch (activation) {
     case Activation::kElu:
-      delta.array() *= a.array().min(0.0f) + 1.0f;
+      d *= values.min(0.0f) + 1.0f;
       break;
     case Activation::kRelu:
-      delta.array() *= (a.array() > 0.0f).cast<float>();
+      d *= (values > 0.0f).cast<float>();
       break;
     case Activation::kTanh:
-      delta.array() *= 1.0f - a.array().square();
+      d *= 1.0f - values.square();
       break;
     case Activation::kIdentity:
       break;
