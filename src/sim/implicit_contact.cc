@@ -33,7 +33,8 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
   const int max_rounds = contact.friction_passes + 2 * m;
   for (int round = 0; round < max_rounds; ++round) {
     // 1. Assemble: normal rows n n^T (F_i + dt c (A F)_i) = n (k pen - c n.v_free); stick rows
-    //    P_t (F_i + dt D (A F)_i) = -P_t D v_free; slip rows P_t F_i + mu t (n.F_i) = 0.
+    //    P_t (F_i + dt D (A F)_i) = -P_t D v_free; slip rows P_t F_i - mu t (n.F_i) = 0 with t
+    //    the unit direction of the friction force.
     for (int i = 0; i < m; ++i) {
       const Vec3& n = p.normal_G[i];
       const Mat3 Pn = n * n.transpose(), Pt = Mat3::Identity() - Pn;
@@ -51,7 +52,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
       if (mode[i] == Mode::kStick) {
         rows.block<3, 3>(0, 3 * i) += Mat3::Identity();
       } else {
-        rows.block<3, 3>(0, 3 * i) += Pn + Pt + friction * slip_dir[i] * n.transpose();
+        rows.block<3, 3>(0, 3 * i) += Pn + Pt - friction * slip_dir[i] * n.transpose();
       }
     }
     // 2. Solve and compute the implied end-of-step velocities.

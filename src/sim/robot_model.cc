@@ -30,6 +30,7 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
   model.config = config;
   const RobotDescription& d = model.description;
   const std::string& src = d.source;
+  if (const std::string problem = config.Validate(); !problem.empty()) throw Error("sim: " + problem);
   model.num_joints = static_cast<int>(d.joints.size());
   model.implicit_contact = config.contact.solver == "implicit";
   model.nq = RobotModel::kQBase + model.num_joints;

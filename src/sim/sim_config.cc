@@ -3,7 +3,6 @@
 namespace mtac::sim {
 
 std::string SimConfig::Validate() const {
-  if (joint_names.empty()) return "joint_names: expected at least one joint name, got an empty list";
   if (default_joint_pos_rad.size() != joint_names.size())
     return "default_joint_pos_rad: expected " + std::to_string(joint_names.size()) +
            " values (one per joint_names entry), got " + std::to_string(default_joint_pos_rad.size());

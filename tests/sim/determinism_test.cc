@@ -1,0 +1,81 @@
+// Bit-identical trajectories for any thread count; Reset restores the exact initial state.
+#include <catch2/catch.hpp>
+
+#include "core/rng.h"
+#include "sim_test_util.h"
+
+namespace mtac::sim {
+namespace {
+
+terrain::Heightfield Bumpy() {
+  return test::MakeField(61, 61, 0.1, [](double x, double y) {
+    return 0.03 * std::sin(7.0 * x) * std::cos(5.0 * y);
+  });
+}
+
+// Runs 6 robots with per-robot random actions, frictions and masses; returns all q and u.
+std::vector<double> Run(int threads) {
+  const auto model = test::AnymalModel();
+  const auto field = Bumpy();
+  RobotBatch batch(model, &field, 6, threads);
+  for (int i = 0; i < 6; ++i) {
+    Rng rng = MakeRng(7, "sim-determinism", i);
+    batch.SetFriction(i, rng.Uniform(0.5, 1.25));
+    batch.SetAddedBaseMass(i, rng.Uniform(-5, 5));
+    InitialState s;
+    s.p_GB_G = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), 0.6);
+    s.v_GB_G = Vec3(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), 0);
+    batch.SetInitialState(i, s);
+  }
+  std::vector<double> action(12);
+  for (int step = 0; step < 25; ++step) {
+    for (int i = 0; i < 6; ++i) {
+      Rng rng = MakeRng(7, "sim-actions", step * 6 + i);
+      for (double& a : action) a = rng.Uniform(-1, 1);
+      batch.SetAction(i, action.data());
+    }
+    batch.Step();
+  }
+  std::vector<double> out;
+  for (int i = 0; i < 6; ++i) {
+    out.insert(out.end(), batch.data(i).q.begin(), batch.data(i).q.end());
+    out.insert(out.end(), batch.data(i).u.begin(), batch.data(i).u.end());
+  }
+  return out;
+}
+
+TEST_CASE("1 and 2 threads give bit-identical trajectories", "[sim]") {
+  const std::vector<double> one = Run(1), two = Run(2);
+  REQUIRE(one.size() == two.size());
+  for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
+  for (double v : one) REQUIRE(std::isfinite(v));
+}
+
+TEST_CASE("reset restores the exact initial state and replays identically", "[sim]") {
+  const auto model = test::AnymalModel();
+  const auto field = Bumpy();
+  RobotBatch batch(model, &field, 1, 1);
+  InitialState s;
+  s.p_GB_G = Vec3(0.1, 0.2, 0.58);
+  s.joint_pos_rad = {0.1, 0.5, -0.9, -0.1, -0.5, 0.9, 0.1, 0.5, -0.9, -0.1, -0.5, 0.9};
+  batch.SetInitialState(0, s);
+  const std::vector<double> q0 = batch.data(0).q, u0 = batch.data(0).u;
+  const std::vector<double> action = {0.3, -0.2, 0.1, 0.0, 0.4, -0.4, 0.2, 0.2, -0.1, 0.1, 0.0, 0.3};
+  auto run = [&] {
+    batch.SetAction(0, action.data());
+    for (int k = 0; k < 20; ++k) batch.Step();
+    return std::make_pair(batch.data(0).q, batch.data(0).u);
+  };
+  const auto first = run();
+  CHECK(first.first != q0);
+  batch.Reset(0);
+  CHECK(batch.data(0).q == q0);
+  CHECK(batch.data(0).u == u0);
+  CHECK(batch.data(0).time_s == 0.0);
+  const auto second = run();
+  CHECK(second.first == first.first);
+  CHECK(second.second == first.second);
+}
+
+}  // namespace
+}  // namespace mtac::sim
