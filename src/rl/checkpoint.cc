@@ -95,14 +95,9 @@ h5::Reader OpenCheckpoint(const std::filesystem::path& path, const ActorCritic& 
 
 }  // namespace
 
-void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& path,
-                    ArtifactHeader header) {
+void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer) {
   const Ppo& ppo = runner.ppo();
   const ActorCritic& model = ppo.model();
-  h5::Writer writer(path);
-  header.schema = kCheckpointSchema;
-  header.schema_version = kCheckpointSchemaVersion;
-  WriteProvenance(writer, header);
   writer.WriteArray("/actor/layer_sizes", LayerSizes(model.actor()));
   writer.WriteString("/actor/activation", ActivationName(model.actor().shape().activation));
   writer.WriteArray("/critic/layer_sizes", LayerSizes(model.critic()));
@@ -117,13 +112,29 @@ void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& p
   for (int s = 0; s < ppo.num_shards(); ++s)
     WriteRng(writer, "/rng/action_noise_" + std::to_string(s), ppo.action_noise_rng(s));
   writer.WriteScalar("/progress/iteration", runner.iteration());
+}
+
+void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& path,
+                    ArtifactHeader header) {
+  h5::Writer writer(path);
+  header.schema = kCheckpointSchema;
+  header.schema_version = kCheckpointSchemaVersion;
+  WriteProvenance(writer, header);
+  WriteLearnerState(runner, writer);
   writer.Commit();
 }
 
 void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner) {
+  const h5::Reader reader = OpenCheckpoint(path, runner.ppo().model());
+  ReadLearnerState(reader, runner);
+}
+
+void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner) {
   Ppo& ppo = runner.ppo();
   ActorCritic& model = ppo.model();
-  const h5::Reader reader = OpenCheckpoint(path, model);
+  const std::filesystem::path& path = reader.path();
+  CheckNetwork(reader, "/actor", model.actor());
+  CheckNetwork(reader, "/critic", model.critic());
   const auto streams = reader.ReadScalar<int64_t>("/rng/num_action_noise_streams");
   if (streams != ppo.num_shards())
     throw Error(path.string() + ": /rng/num_action_noise_streams: checkpoint has " +
@@ -157,6 +168,12 @@ void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner) {
 
 void LoadPolicyParameters(const std::filesystem::path& path, ActorCritic& model) {
   const h5::Reader reader = OpenCheckpoint(path, model);
+  ReadPolicyParameters(reader, model);
+}
+
+void ReadPolicyParameters(const h5::Reader& reader, ActorCritic& model) {
+  CheckNetwork(reader, "/actor", model.actor());
+  CheckNetwork(reader, "/critic", model.critic());
   ActorCritic params(model.shape());
   ReadTensors(reader, "/", model, params.params());
   std::copy_n(params.params(), model.flat_size(), model.params());

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 
+#include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "rl/actor_critic.h"
 #include "rl/on_policy_runner.h"
@@ -25,6 +26,13 @@ void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& p
 // Restores the learning state saved by SaveCheckpoint into a runner built with the same network
 // shapes and num_work_shards. Running episode statistics restart from zero.
 void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner);
+
+// The learner state of a checkpoint written into, or read from, a file of another schema (the
+// policy artifacts of train-expert and train-high embed it at the root). Reading checks the
+// network shapes first and changes nothing on failure.
+void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer);
+void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner);
+void ReadPolicyParameters(const h5::Reader& reader, ActorCritic& model);
 
 // Reads only the network parameters and std of a checkpoint into `model` (for inference), with
 // the same shape checks.
