@@ -34,6 +34,9 @@ class RobotBatch {
   int num_threads() const { return pool_.num_threads(); }
   const RobotModel& model() const { return *model_; }
   const RobotData& data(int robot) const { return data_[robot]; }
+  // Writable data, for restoring a saved state exactly (env checkpoints); set the added base mass
+  // with SetAddedBaseMass first, since it selects the Simbody instance.
+  RobotData& mutable_data(int robot) { return data_[robot]; }
   void SetTerrain(const terrain::Heightfield* field) { field_ = field; }
 
   // PD targets from an action (num_dofs values, DOF order), held until the next call.
