@@ -19,5 +19,11 @@ add_library(mtac_rl STATIC
   tasks/point_mass_env.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(mtac_rl PUBLIC mtac_core mtac_env_api Eigen3::Eigen Threads::Threads)
+# Eigen's matrix products get their packing buffers from the stack (alloca) up to this many bytes
+# instead of from malloc: glibc serves such large blocks with mmap/munmap, and the page faults of
+# a fresh mapping on every product made the PPO update several times slower. Two blocks of at
+# most 2 MiB each fit the default 8 MiB thread stacks. PUBLIC, so that every translation unit
+# linking mtac_rl instantiates Eigen's products the same way.
+target_compile_definitions(mtac_rl PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=2097152)
 mtac_warnings(mtac_rl)
 mtac_ndebug(mtac_rl)
