@@ -10,12 +10,10 @@ void EpisodeStats::Record(const float* rewards, const uint8_t* dones) {
     returns_[i] += rewards[i];
     lengths_[i] += 1;
     if (!dones[i]) continue;
-    window_returns_.push_back(returns_[i]);
-    window_lengths_.push_back(static_cast<double>(lengths_[i]));
-    if (window_returns_.size() > kWindow) {
-      window_returns_.pop_front();
-      window_lengths_.pop_front();
-    }
+    window_returns_[window_next_] = returns_[i];
+    window_lengths_[window_next_] = static_cast<double>(lengths_[i]);
+    window_next_ = (window_next_ + 1) % kWindow;
+    window_size_ = std::min(window_size_ + 1, kWindow);
     returns_[i] = 0.0;
     lengths_[i] = 0;
     ++num_completed_;
@@ -28,15 +26,15 @@ void EpisodeStats::ResetRunning() {
 }
 
 double EpisodeStats::mean_return() const {
-  if (window_returns_.empty()) return 0.0;
-  return std::accumulate(window_returns_.begin(), window_returns_.end(), 0.0) /
-         static_cast<double>(window_returns_.size());
+  if (window_size_ == 0) return 0.0;
+  return std::accumulate(window_returns_.begin(), window_returns_.begin() + window_size_, 0.0) /
+         window_size_;
 }
 
 double EpisodeStats::mean_length() const {
-  if (window_lengths_.empty()) return 0.0;
-  return std::accumulate(window_lengths_.begin(), window_lengths_.end(), 0.0) /
-         static_cast<double>(window_lengths_.size());
+  if (window_size_ == 0) return 0.0;
+  return std::accumulate(window_lengths_.begin(), window_lengths_.begin() + window_size_, 0.0) /
+         window_size_;
 }
 
 }  // namespace mtac::rl

@@ -3,7 +3,6 @@
 // time-out bootstrapping) and kept for the last kWindow episodes, as rsl_rl's OnPolicyRunner.
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 namespace mtac::rl {
@@ -12,7 +11,11 @@ class EpisodeStats {
  public:
   static constexpr int kWindow = 100;
 
-  explicit EpisodeStats(int num_envs) : returns_(num_envs, 0.0), lengths_(num_envs, 0) {}
+  explicit EpisodeStats(int num_envs)
+      : returns_(num_envs, 0.0),
+        lengths_(num_envs, 0),
+        window_returns_(kWindow),
+        window_lengths_(kWindow) {}
 
   // Adds one step's rewards (num_envs) and closes the episodes flagged in dones (num_envs).
   void Record(const float* rewards, const uint8_t* dones);
@@ -22,15 +25,18 @@ class EpisodeStats {
   // Means over the window; 0 when no episode has ended yet.
   double mean_return() const;
   double mean_length() const;
-  int window_size() const { return static_cast<int>(window_returns_.size()); }
+  int window_size() const { return window_size_; }
   // Episodes completed since construction.
   int64_t num_completed() const { return num_completed_; }
 
  private:
   std::vector<double> returns_;
   std::vector<int64_t> lengths_;
-  std::deque<double> window_returns_;
-  std::deque<double> window_lengths_;
+  // Ring buffers of the last kWindow episodes (no allocation after construction).
+  std::vector<double> window_returns_;
+  std::vector<double> window_lengths_;
+  int window_size_ = 0;
+  int window_next_ = 0;
   int64_t num_completed_ = 0;
 };
 

@@ -72,8 +72,9 @@ void Mlp::InitializePyTorchDefault(float* params, Rng& rng) const {
 
 void Mlp::Forward(const float* params, ConstMatrixMap input, MlpWorkspace& workspace) const {
   const int rows = static_cast<int>(input.rows());
-  ThrowUnless(rows <= workspace.max_rows_ && input.cols() == shape_.input_size,
-              "MLP forward: input does not fit the workspace");
+  // Checked without building a message string unless it fails (hot path).
+  if (!(rows <= workspace.max_rows_ && input.cols() == shape_.input_size))
+    throw Error("MLP forward: input does not fit the workspace");
   workspace.rows_ = rows;
   const int last = shape_.num_layers() - 1;
   for (int l = 0; l <= last; ++l) {
@@ -94,9 +95,9 @@ void Mlp::Forward(const float* params, ConstMatrixMap input, MlpWorkspace& works
 void Mlp::Backward(const float* params, ConstMatrixMap input, ConstMatrixMap d_output,
                    MlpWorkspace& workspace, float* grads) const {
   const int rows = workspace.rows_;
-  ThrowUnless(
-      input.rows() == rows && d_output.rows() == rows && d_output.cols() == shape_.output_size,
-      "MLP backward: shapes do not match the last forward pass");
+  // Checked without building a message string unless it fails (hot path).
+  if (!(input.rows() == rows && d_output.rows() == rows && d_output.cols() == shape_.output_size))
+    throw Error("MLP backward: shapes do not match the last forward pass");
   const int last = shape_.num_layers() - 1;
   // dZ of the current layer: the given output gradient for the (linear) output layer.
   const float* d_z = d_output.data();

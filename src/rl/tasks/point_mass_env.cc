@@ -29,8 +29,9 @@ void PointMassEnv::Reset() {
 }
 
 void PointMassEnv::GetObservations(std::span<float> observations) const {
-  ThrowUnless(observations.size() == states_.size() * kObservationSize,
-              "point mass: observation buffer has the wrong size");
+  // Checked without building a message string unless it fails (hot path).
+  if (!(observations.size() == states_.size() * kObservationSize))
+    throw Error("point mass: observation buffer has the wrong size");
   for (size_t i = 0; i < states_.size(); ++i) {
     const State& s = states_[i];
     float* o = observations.data() + i * kObservationSize;
@@ -43,9 +44,10 @@ void PointMassEnv::GetObservations(std::span<float> observations) const {
 
 void PointMassEnv::Step(std::span<const float> actions, const env::StepOutput& output) {
   const size_t n = states_.size();
-  ThrowUnless(actions.size() == n * kActionSize && output.rewards.size() == n &&
-                  output.dones.size() == n && output.time_outs.size() == n,
-              "point mass: step buffers have the wrong size");
+  // Checked without building a message string unless it fails (hot path).
+  if (!(actions.size() == n * kActionSize && output.rewards.size() == n &&
+        output.dones.size() == n && output.time_outs.size() == n))
+    throw Error("point mass: step buffers have the wrong size");
   for (size_t i = 0; i < n; ++i) {
     State& s = states_[i];
     double action_sq = 0.0;
