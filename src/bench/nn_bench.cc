@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -25,16 +26,25 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// CPU time of the whole process (all threads), to tell a busy machine from a slow program.
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct NetResult {
   std::string net;
   int threads = 1;
   double act_ms = 0.0;          // one Ppo::Act step for 1024 robots
   double policy_mean_ms = 0.0;  // actor mean only, 1024 robots
   double update_s = 0.0;
+  double update_cpu_s = 0.0;          // process CPU time of the update, all threads
   double update_samples_per_s = 0.0;  // rollout samples / update time
   double update_gflops = 0.0;
   double gemm_gflops = 0.0;
   double fraction_of_gemm = 0.0;
+  double cpu_fraction_of_gemm = 0.0;  // both rates by process CPU time instead of wall time
   bool bit_identical_to_one_thread = true;
 };
 
@@ -83,8 +93,10 @@ NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden, in
   rl::Ppo ppo(config, kUpdateEnvs, kObservationSize, kActionSize, 1, threads);
   FillRollout(ppo, 2);
   const auto start = Clock::now();
+  const double cpu_start = ProcessCpuSeconds();
   ppo.Update();
   result.update_s = SecondsSince(start);
+  result.update_cpu_s = ProcessCpuSeconds() - cpu_start;
   const double samples = static_cast<double>(ppo.storage().num_transitions());
   result.update_samples_per_s = samples / result.update_s;
   const double flops = (rl::MlpTrainingFlopsPerSample(ppo.model().actor().shape()) +
@@ -92,9 +104,11 @@ NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden, in
                        samples * config.num_learning_epochs;
   result.update_gflops = flops / result.update_s * 1e-9;
   const int rows = config.gradient_chunk_rows;
-  result.gemm_gflops = rl::MeasureMlpGemmRate(
+  const rl::GemmRate gemm = rl::MeasureMlpGemmRate(
       {ppo.model().actor().shape(), ppo.model().critic().shape()}, rows, threads, 1.0);
-  result.fraction_of_gemm = result.update_gflops / result.gemm_gflops;
+  result.gemm_gflops = gemm.gflops;
+  result.fraction_of_gemm = result.update_gflops / gemm.gflops;
+  result.cpu_fraction_of_gemm = flops / result.update_cpu_s * 1e-9 / gemm.gflops_per_cpu;
   params_after_update.assign(ppo.model().params(), ppo.model().params() + ppo.model().flat_size());
   return result;
 }
@@ -104,13 +118,18 @@ void PrintTable(const std::vector<NetResult>& results) {
       "mtac bench nn: float32, obs %d, %d actions; rollout inference for %d robots; PPO update of "
       "%d envs x 24 steps = %d samples, 5 epochs x 4 minibatches\n",
       kObservationSize, kActionSize, kRolloutRobots, kUpdateEnvs, kUpdateEnvs * 24);
-  std::printf("%-6s %7s %11s %12s %10s %12s %10s %10s %8s %9s\n", "net", "threads", "act ms",
-              "mean ms", "update s", "samples/s", "upd GF/s", "gemm GF/s", "fraction", "identical");
+  std::printf("%-5s %7s %7s %7s %8s %9s %9s %8s %9s %8s %8s %9s\n", "net", "threads", "act ms",
+              "mean ms", "update s", "upd cpu s", "samples/s", "upd GF/s", "gemm GF/s", "fraction",
+              "cpu frac", "identical");
   for (const NetResult& r : results)
-    std::printf("%-6s %7d %11.2f %12.2f %10.2f %12.0f %10.1f %10.1f %8.2f %9s\n", r.net.c_str(),
-                r.threads, r.act_ms, r.policy_mean_ms, r.update_s, r.update_samples_per_s,
-                r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
-                r.bit_identical_to_one_thread ? "yes" : "NO");
+    std::printf("%-5s %7d %7.2f %7.2f %8.2f %9.2f %9.0f %8.1f %9.1f %8.2f %8.2f %9s\n",
+                r.net.c_str(), r.threads, r.act_ms, r.policy_mean_ms, r.update_s, r.update_cpu_s,
+                r.update_samples_per_s, r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
+                r.cpu_fraction_of_gemm, r.bit_identical_to_one_thread ? "yes" : "NO");
+  std::printf(
+      "act: one rollout step (actor + critic + sampling); mean: actor mean only; fraction: update "
+      "GF/s over gemm GF/s (wall time); cpu frac: the same by process CPU time, which other load "
+      "on the machine does not inflate\n");
 }
 
 void PrintJson(const std::vector<NetResult>& results) {
@@ -122,11 +141,13 @@ void PrintJson(const std::vector<NetResult>& results) {
     const NetResult& r = results[i];
     std::printf(
         "%s{\"net\": \"%s\", \"threads\": %d, \"act_ms\": %.4f, \"policy_mean_ms\": %.4f, "
-        "\"update_s\": %.4f, \"update_samples_per_s\": %.1f, \"update_gflops\": %.2f, "
-        "\"gemm_gflops\": %.2f, \"fraction_of_gemm\": %.4f, \"bit_identical_to_one_thread\": %s}",
+        "\"update_s\": %.4f, \"update_cpu_s\": %.4f, \"update_samples_per_s\": %.1f, "
+        "\"update_gflops\": %.2f, "
+        "\"gemm_gflops\": %.2f, \"fraction_of_gemm\": %.4f, \"cpu_fraction_of_gemm\": %.4f, "
+        "\"bit_identical_to_one_thread\": %s}",
         i ? ", " : "", r.net.c_str(), r.threads, r.act_ms, r.policy_mean_ms, r.update_s,
-        r.update_samples_per_s, r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
-        r.bit_identical_to_one_thread ? "true" : "false");
+        r.update_cpu_s, r.update_samples_per_s, r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
+        r.cpu_fraction_of_gemm, r.bit_identical_to_one_thread ? "true" : "false");
   }
   std::printf("]}\n");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 
 #include "core/rng.h"
@@ -21,6 +22,12 @@ double MlpTrainingFlopsPerSample(const MlpShape& shape) {
 }
 
 namespace {
+
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // One thread's matrices for every layer of every network.
 struct LayerMatrices {
@@ -54,8 +61,8 @@ void RunProducts(std::vector<LayerMatrices>& layers) {
 
 }  // namespace
 
-double MeasureMlpGemmRate(const std::vector<MlpShape>& shapes, int rows, int num_threads,
-                          double min_seconds) {
+GemmRate MeasureMlpGemmRate(const std::vector<MlpShape>& shapes, int rows, int num_threads,
+                            double min_seconds) {
   std::vector<std::vector<LayerMatrices>> per_thread;
   for (int t = 0; t < num_threads; ++t) {
     Rng rng = MakeRng(0, "gemm_rate", t);
@@ -72,11 +79,14 @@ double MeasureMlpGemmRate(const std::vector<MlpShape>& shapes, int rows, int num
   const int repetitions =
       std::max(1, static_cast<int>(std::ceil(min_seconds / std::max(once, 1e-6))));
   start = Clock::now();
+  const double cpu_start = ProcessCpuSeconds();
   pool.ParallelFor(num_threads, [&](int t) {
     for (int r = 0; r < repetitions; ++r) RunProducts(per_thread[t]);
   });
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return flops_per_pass * repetitions * num_threads / seconds * 1e-9;
+  const double cpu_seconds = ProcessCpuSeconds() - cpu_start;
+  const double flops = flops_per_pass * repetitions * num_threads;
+  return {flops / seconds * 1e-9, flops / cpu_seconds * 1e-9};
 }
 
 }  // namespace mtac::rl

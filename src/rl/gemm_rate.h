@@ -15,9 +15,12 @@ double MlpTrainingFlopsPerSample(const MlpShape& shape);
 
 // Runs exactly those products (forward, dW and dX, as Mlp does them: row-major, samples as rows)
 // for every network in `shapes` over `rows` rows, with random matrices, concurrently on
-// `num_threads` threads with one set of matrices each, for at least `min_seconds`. Returns the
-// achieved rate in GFLOP/s summed over the threads.
-double MeasureMlpGemmRate(const std::vector<MlpShape>& shapes, int rows, int num_threads,
-                          double min_seconds);
+// `num_threads` threads with one set of matrices each, for at least `min_seconds`.
+struct GemmRate {
+  double gflops = 0.0;          // by wall time, summed over the threads
+  double gflops_per_cpu = 0.0;  // by process CPU time (insensitive to other load on the machine)
+};
+GemmRate MeasureMlpGemmRate(const std::vector<MlpShape>& shapes, int rows, int num_threads,
+                            double min_seconds);
 
 }  // namespace mtac::rl
