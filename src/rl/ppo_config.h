@@ -36,7 +36,7 @@ struct PpoConfig {
   // rollout batch is split into num_work_shards contiguous parts with one gradient buffer each,
   // summed in shard order; a shard processes its rows in chunks of gradient_chunk_rows.
   int num_work_shards = 2;
-  int gradient_chunk_rows = 3072;
+  int gradient_chunk_rows = 1024;
 
   template <class V>
   void Visit(V& v) {
