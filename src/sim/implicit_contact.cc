@@ -20,7 +20,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
   F.setZero(3 * m);
   enum class Mode { kOff, kStick, kSlip };
   std::array<Mode, kMaxContactPoints> mode{};
-  std::array<double, kMaxContactPoints> slope{};  // stick friction slope D_i = mu F_n / v_eps
+  std::array<double, kMaxContactPoints> slope{};   // stick friction slope D_i = mu F_n / v_eps
   std::array<Vec3, kMaxContactPoints> slip_dir{};  // unit direction of a slipping point's F_t
   for (int i = 0; i < m; ++i) {
     mode[i] = Mode::kStick;
@@ -113,8 +113,8 @@ void CalcExplicitContact(const ContactProblem& p, const ContactConfig& contact, 
   for (int i = 0; i < p.num_points; ++i) {
     const Vec3& n = p.normal_G[i];
     const Vec3 v = p.v_free.segment<3>(3 * i);
-    const double fn = std::max(0.0, contact.stiffness_N_per_m * p.penetration_m[i] -
-                                        contact.damping_Ns_per_m * n.dot(v));
+    const double fn = std::max(
+        0.0, contact.stiffness_N_per_m * p.penetration_m[i] - contact.damping_Ns_per_m * n.dot(v));
     const Vec3 vt = Tangential(v, n);
     F.segment<3>(3 * i) = fn * n - friction * fn / std::max(vt.norm(), v_eps) * vt;
   }

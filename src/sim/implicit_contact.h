@@ -21,9 +21,9 @@ using ContactVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRow
 
 struct ContactProblem {
   int num_points = 0;
-  ContactMatrix A;                                  // (3m x 3m) Delassus operator, G frame
-  ContactVector v_free;                             // (3m) m/s
-  std::array<Vec3, kMaxContactPoints> normal_G;     // unit normals
+  ContactMatrix A;                               // (3m x 3m) Delassus operator, G frame
+  ContactVector v_free;                          // (3m) m/s
+  std::array<Vec3, kMaxContactPoints> normal_G;  // unit normals
   std::array<double, kMaxContactPoints> penetration_m;
 };
 

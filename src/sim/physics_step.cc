@@ -56,7 +56,8 @@ void CalcFreeAcceleration(const RobotModel& model, SimbodyInstance& inst, StepSc
     const double mass = mb.getBodyMass(state);
     const Vec3 r_G = s.X_GB[b].linear() * FromSimTK(mb.getBodyMassCenterStation(state));
     const Vec3 f_G(0.0, 0.0, -cfg.gravity_mps2 * mass);
-    s.body_forces[mb.getMobilizedBodyIndex()] = SimTK::SpatialVec(ToSimTK(r_G.cross(f_G)), ToSimTK(f_G));
+    s.body_forces[mb.getMobilizedBodyIndex()] =
+        SimTK::SpatialVec(ToSimTK(r_G.cross(f_G)), ToSimTK(f_G));
   }
   inst.matter.calcResidualForceIgnoringConstraints(state, s.mobility_forces, s.body_forces,
                                                    s.zero_udot, s.residual);
@@ -142,25 +143,31 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
   }
   data.delassus.resize(3 * n, 3 * n);
   data.delassus.noalias() = s.J * s.MinvJT;
+  data.minv_jt = s.MinvJT;
   data.delassus_age = 0;
 }
 
 // 3. Contact forces and the total acceleration s.udot.
-void ApplyContact(const RobotModel& model, const terrain::Heightfield& field,
-                  SimbodyInstance& inst, StepScratch& s, RobotData& data) {
+void ApplyContact(const RobotModel& model, const terrain::Heightfield& field, SimbodyInstance& inst,
+                  StepScratch& s, RobotData& data) {
   for (auto& f : data.body_contact_force_G) f.setZero();
   for (auto& f : data.foot_contact_force_G) f.setZero();
   const int m = FindTouchingPoints(model, field, s, data);
   data.num_touching_points = m;
   s.udot = s.udot_free;
-  if (m == 0) return;
+  if (m == 0) {
+    std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
+    return;
+  }
   const bool implicit = model.implicit_contact;
   ContactProblem& p = s.problem;
   p.num_points = m;
+  std::array<int, kMaxContactPoints> slots{};
   if (implicit) {
     // Position of each touching point in the cached set (-1: absent -> refresh).
     std::array<int, kMaxContactPoints> slot{};
     bool complete = data.delassus_age < model.config.contact.delassus_refresh_steps;
+    for (int i = 0; i < m; ++i) complete &= data.was_touching[s.touching[i]] != 0;  // new contact
     for (int i = 0; i < m && complete; ++i) {
       slot[i] = -1;
       for (int k = 0; k < data.num_cached_points; ++k)
@@ -175,6 +182,7 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field,
     for (int i = 0; i < m; ++i)
       for (int k = 0; k < m; ++k)
         p.A.block<3, 3>(3 * i, 3 * k) = data.delassus.block<3, 3>(3 * slot[i], 3 * slot[k]);
+    slots = slot;
   }
   s.J.resize(3 * m, model.nu);
   for (int i = 0; i < m; ++i) {
@@ -182,7 +190,8 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field,
     StationJacobian(model, s, b, s.X_GB[b] * s.station_B[i], s.J.middleRows<3>(3 * i));
   }
   const double dt = model.config.dt_s;
-  for (int k = 0; k < model.nu; ++k) s.u_free[k] = data.u[k] + (implicit ? dt * s.udot_free[k] : 0.0);
+  for (int k = 0; k < model.nu; ++k)
+    s.u_free[k] = data.u[k] + (implicit ? dt * s.udot_free[k] : 0.0);
   p.v_free.resize(3 * m);
   p.v_free.noalias() = s.J * s.u_free;
   if (implicit) {
@@ -190,15 +199,27 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field,
   } else {
     CalcExplicitContact(p, model.config.contact, data.friction, s.F);
   }
-  // udot = udot_free + M^-1 J^T F
-  for (int k = 0; k < model.nu; ++k) s.vec_in[k] = s.J.col(k).dot(s.F);
-  inst.matter.multiplyByMInv(inst.state, s.vec_in, s.vec_out);
-  s.udot += s.vec_out;
+  // udot = udot_free + M^-1 J^T F, with the cached M^-1 J^T that the solve used: applying the
+  // forces through the same operator keeps the solve's end-of-step velocities (with a fresh
+  // M^-1 J^T against a stale A the feet chatter at 5 ms). The explicit law uses the exact one.
+  if (implicit) {
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < model.nu; ++k)
+        s.udot[k] += data.minv_jt.row(k).segment<3>(3 * slots[i]).dot(s.F.segment<3>(3 * i));
+  } else {
+    for (int k = 0; k < model.nu; ++k) s.vec_in[k] = s.J.col(k).dot(s.F);
+    inst.matter.multiplyByMInv(inst.state, s.vec_in, s.vec_out);
+    s.udot += s.vec_out;
+  }
+  std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
   for (int i = 0; i < m; ++i) {
     const ContactPoint& cp = model.contact_points[s.touching[i]];
+    data.was_touching[s.touching[i]] = 1;
     const Vec3 f = s.F.segment<3>(3 * i);
-    if (cp.foot >= 0) data.foot_contact_force_G[cp.foot] += f;
-    else data.body_contact_force_G[cp.body] += f;
+    if (cp.foot >= 0)
+      data.foot_contact_force_G[cp.foot] += f;
+    else
+      data.body_contact_force_G[cp.body] += f;
   }
 }
 

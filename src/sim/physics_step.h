@@ -3,9 +3,10 @@
 //  1. load q, u into the worker's State and realise Position and Velocity;
 //  2. PD torques (every step), gravity, udot_free = M^-1 (f - bias) via Simbody's residual
 //     operator and O(n) M^-1;
-//  3. touching contact points: station Jacobian J from the body poses, the cached Delassus
-//     operator A = J M^-1 J^T, the coupled implicit solve (implicit_contact.h), and
-//     udot = udot_free + M^-1 J^T F;
+//  3. touching contact points: station Jacobian J from the body poses, the Delassus operator
+//     A = J M^-1 J^T and M^-1 J^T (cached, refreshed every contact.delassus_refresh_steps steps and
+//     at each new contact), the coupled implicit solve (implicit_contact.h), and
+//     udot = udot_free + (M^-1 J^T) F;
 //  4. semi-implicit Euler: u += dt udot, q += dt N(q) u, base quaternion normalised.
 
 #include <vector>
@@ -19,21 +20,19 @@
 
 namespace mtac::sim {
 
-// Largest nu (6 + joints) a robot may have.
-inline constexpr int kMaxDofs = 48;
-
 // Per-thread buffers, sized once for a model.
 struct StepScratch {
   SimTK::Vector mobility_forces, zero_udot, residual, udot_free, udot, vec_in, vec_out, qdot;
   SimTK::Vector_<SimTK::SpatialVec> body_forces;
-  std::vector<Transform> X_GB;   // body poses
+  std::vector<Transform> X_GB;  // body poses
   std::vector<Vec3> w_GB_G, v_GB_G;
   std::vector<Vec3> joint_axis_G, joint_origin_G;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxDofs> J;  // (3m x nu)
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDofs, kMaxContactRows> MinvJT;
-  Eigen::VectorXd u_free;                                           // (nu)
-  std::array<int, kMaxContactPoints> touching{};                    // contact point indices
-  std::array<Vec3, kMaxContactPoints> station_B{};                  // contact points on bodies
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxCoordinates>
+      J;  // (3m x nu)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxContactRows> MinvJT;
+  Eigen::VectorXd u_free;                           // (nu)
+  std::array<int, kMaxContactPoints> touching{};    // contact point indices
+  std::array<Vec3, kMaxContactPoints> station_B{};  // contact points on bodies
   ContactProblem problem;
   ContactVector F;
 };

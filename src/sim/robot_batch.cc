@@ -16,15 +16,18 @@ struct RobotBatch::Worker {
 
 RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
                        int num_robots, int num_threads)
-    : model_(std::move(model)), field_(field), pool_(std::max(1, std::min(num_threads, std::max(1, num_robots)))) {
-  ThrowUnless(num_robots > 0, "sim batch: expected a positive number of robots, got " +
-                                  std::to_string(num_robots));
+    : model_(std::move(model)),
+      field_(field),
+      pool_(std::max(1, std::min(num_threads, std::max(1, num_robots)))) {
+  ThrowUnless(num_robots > 0,
+              "sim batch: expected a positive number of robots, got " + std::to_string(num_robots));
   ThrowUnless(field_ != nullptr && field_->nx > 0 && field_->ny > 0,
               "sim batch: expected a non-empty terrain heightfield");
   data_.reserve(num_robots);
   for (int i = 0; i < num_robots; ++i) data_.push_back(MakeRobotData(*model_));
   const int threads = pool_.num_threads();
-  for (int w = 0; w <= threads; ++w) chunk_begin_.push_back(static_cast<int>(static_cast<long>(num_robots) * w / threads));
+  for (int w = 0; w <= threads; ++w)
+    chunk_begin_.push_back(static_cast<int>(static_cast<long>(num_robots) * w / threads));
   for (int w = 0; w < threads; ++w) {
     auto worker = std::make_unique<Worker>();
     worker->scratch = MakeStepScratch(*model_);
@@ -54,7 +57,8 @@ void RobotBatch::StepPhysics(int num_steps) {
     Worker& worker = *workers_[w];
     for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
       SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
-      for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *field_, inst, worker.scratch, data_[i]);
+      for (int k = 0; k < num_steps; ++k)
+        StepRobot(*model_, *field_, inst, worker.scratch, data_[i]);
     }
   };
   pool_.Run(job);
@@ -67,7 +71,8 @@ void RobotBatch::SetInitialState(int robot, const InitialState& state) {
 void RobotBatch::Reset(int robot) { ResetRobot(*model_, data_[robot]); }
 
 void RobotBatch::SetFriction(int robot, double friction) {
-  ThrowUnless(friction >= 0.0, "sim batch: friction must be non-negative, got " + std::to_string(friction));
+  ThrowUnless(friction >= 0.0,
+              "sim batch: friction must be non-negative, got " + std::to_string(friction));
   data_[robot].friction = friction;
 }
 

@@ -1,5 +1,6 @@
 #include "sim/robot_data.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
@@ -16,6 +17,7 @@ RobotData MakeRobotData(const RobotModel& model) {
   d.body_contact_force_G.assign(model.num_bodies(), Vec3::Zero());
   d.foot_contact_force_G.assign(model.num_feet(), Vec3::Zero());
   d.p_GF_G.assign(model.num_feet(), Vec3::Zero());
+  d.was_touching.assign(model.contact_points.size(), 0);
   SetInitialState(model, InitialState{}, d);
   return d;
 }
@@ -67,6 +69,7 @@ void ResetRobot(const RobotModel& model, RobotData& data) {
   data.num_cached_points = 0;
   data.delassus_age = 1 << 30;
   data.num_touching_points = 0;
+  std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
   for (auto& f : data.body_contact_force_G) f.setZero();
   for (auto& f : data.foot_contact_force_G) f.setZero();
   for (auto& p : data.p_GF_G) p.setZero();

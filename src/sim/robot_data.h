@@ -15,25 +15,31 @@ namespace mtac::sim {
 // Largest number of simultaneously touching contact points solved together; deeper ones first.
 inline constexpr int kMaxContactPoints = 16;
 inline constexpr int kMaxContactRows = 3 * kMaxContactPoints;
-using ContactMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows,
-                                    kMaxContactRows>;
+// Largest nu (6 + revolute joints) of a robot.
+inline constexpr int kMaxCoordinates = 48;
+using ContactMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxContactRows>;
 
 struct RobotData {
-  std::vector<double> q;      // (nq) see RobotModel for the layout
-  std::vector<double> u;      // (nu)
+  std::vector<double> q;                     // (nq) see RobotModel for the layout
+  std::vector<double> u;                     // (nu)
   std::vector<double> q_initial, u_initial;  // what Reset restores
-  std::vector<double> joint_target_rad;       // (num_joints, body order) PD targets q*
-  double friction = 1.0;                      // Coulomb coefficient against the terrain
-  double added_base_mass_kg = 0.0;            // quantised; selects the Simbody instance
+  std::vector<double> joint_target_rad;      // (num_joints, body order) PD targets q*
+  double friction = 1.0;                     // Coulomb coefficient against the terrain
+  double added_base_mass_kg = 0.0;           // quantised; selects the Simbody instance
   double time_s = 0.0;
   long num_steps = 0;
 
   // Contact operator A = J M^-1 J^T (G frame) of the points in `cached_points`, refreshed every
-  // contact.delassus_refresh_steps steps or when a point outside the set touches.
+  // contact.delassus_refresh_steps steps and whenever a point starts touching.
   ContactMatrix delassus;
+  // M^-1 J^T of the cached points (nu x 3 cached), applied with the solved forces.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxContactRows>
+      minv_jt;
   std::array<int, kMaxContactPoints> cached_points{};
   int num_cached_points = 0;
   int delassus_age = 1 << 30;
+  std::vector<char> was_touching;  // (num contact points) touching at the previous step
 
   // Outputs of the last physics step (world frame G):
   std::vector<Vec3> body_contact_force_G;  // (num_bodies) from non-foot contact points, N
@@ -67,8 +73,8 @@ struct InitialState {
   Eigen::Quaterniond q_GB = Eigen::Quaterniond::Identity();
   Vec3 v_GB_G = Vec3::Zero();
   Vec3 w_GB_G = Vec3::Zero();
-  std::vector<double> joint_pos_rad;          // empty = default pose
-  std::vector<double> joint_vel_rad_per_s;    // empty = zero
+  std::vector<double> joint_pos_rad;        // empty = default pose
+  std::vector<double> joint_vel_rad_per_s;  // empty = zero
 };
 
 // Makes `s` the state Reset restores and applies it (targets = the joint positions' default pose,

@@ -19,8 +19,8 @@ using Transform = Eigen::Isometry3d;
 // Mass, centre of mass and rotational inertia of one rigid body, in the body's own frame.
 struct MassProperties {
   double mass_kg = 0.0;
-  Vec3 p_BCm_B = Vec3::Zero();        // centre of mass from the body origin, m
-  Mat3 I_Bcm_B = Mat3::Zero();        // inertia about the centre of mass, kg m^2
+  Vec3 p_BCm_B = Vec3::Zero();  // centre of mass from the body origin, m
+  Mat3 I_Bcm_B = Mat3::Zero();  // inertia about the centre of mass, kg m^2
 };
 
 // Combines two sets of mass properties expressed in the same frame (parallel-axis theorem).
@@ -42,12 +42,12 @@ struct CollisionShape {
 
 // One merged rigid body. Its frame is the frame of the first URDF link of its fixed chain.
 struct BodyDescription {
-  std::string name;                      // the head link's name (e.g. "LF_SHANK")
+  std::string name;                       // the head link's name (e.g. "LF_SHANK")
   std::vector<std::string> merged_links;  // every URDF link merged into it, head first
-  std::vector<Transform> X_BL;           // each merged link's frame in the body frame
+  std::vector<Transform> X_BL;            // each merged link's frame in the body frame
   MassProperties mass;
-  int parent = -1;                       // -1 for the root (free-floating base)
-  int joint = -1;                        // index into RobotDescription::joints; -1 for the root
+  int parent = -1;  // -1 for the root (free-floating base)
+  int joint = -1;   // index into RobotDescription::joints; -1 for the root
 };
 
 // A revolute joint between a parent body and a child body.
@@ -63,9 +63,9 @@ struct JointDescription {
 
 struct RobotDescription {
   std::string name;
-  std::string source;                       // the URDF path, for messages
-  std::vector<BodyDescription> bodies;      // parents before children; bodies[0] is the root
-  std::vector<JointDescription> joints;     // one per non-root body, in body order
+  std::string source;                    // the URDF path, for messages
+  std::vector<BodyDescription> bodies;   // parents before children; bodies[0] is the root
+  std::vector<JointDescription> joints;  // one per non-root body, in body order
   std::vector<CollisionShape> shapes;
 
   double TotalMass() const;

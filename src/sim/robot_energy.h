@@ -9,9 +9,9 @@ namespace mtac::sim {
 
 struct RobotMomentum {
   double kinetic_energy_J = 0.0;
-  double potential_energy_J = 0.0;   // m g z of every body's centre of mass
-  Vec3 p_GCm_G = Vec3::Zero();        // whole-robot centre of mass, m
-  Vec3 linear_momentum_G = Vec3::Zero();   // kg m/s
+  double potential_energy_J = 0.0;            // m g z of every body's centre of mass
+  Vec3 p_GCm_G = Vec3::Zero();                // whole-robot centre of mass, m
+  Vec3 linear_momentum_G = Vec3::Zero();      // kg m/s
   Vec3 angular_momentum_Cm_G = Vec3::Zero();  // about the whole-robot centre of mass, kg m^2/s
 };
 

@@ -21,11 +21,13 @@ void PrintTree(const RobotModel& model, int body, int depth, std::ostream& out) 
   out << std::string(2 * depth + 2, ' ') << b.name;
   if (b.joint >= 0) {
     const auto& j = d.joints[b.joint];
-    out << "  <- " << j.name << " (revolute, axis" << Format(" %.3f %.3f %.3f", j.axis_J.x(), j.axis_J.y(), j.axis_J.z()) << ")";
+    out << "  <- " << j.name << " (revolute, axis"
+        << Format(" %.3f %.3f %.3f", j.axis_J.x(), j.axis_J.y(), j.axis_J.z()) << ")";
   } else {
     out << "  <- free-floating base";
   }
-  out << Format("  mass %.5f kg, COM %.5f", b.mass.mass_kg, b.mass.p_BCm_B.x(), 0) << Format(" %.5f %.5f", b.mass.p_BCm_B.y(), b.mass.p_BCm_B.z(), 0);
+  out << Format("  mass %.5f kg, COM %.5f", b.mass.mass_kg, b.mass.p_BCm_B.x(), 0)
+      << Format(" %.5f %.5f", b.mass.p_BCm_B.y(), b.mass.p_BCm_B.z(), 0);
   if (b.merged_links.size() > 1) out << ", merged " << b.merged_links.size() << " links";
   out << "\n";
   for (size_t c = 1; c < d.bodies.size(); ++c)
@@ -50,7 +52,8 @@ void PrintRobotInfo(const RobotModel& model, std::ostream& out) {
   out << "bodies (" << d.bodies.size() << ", fixed-joint chains merged):\n";
   PrintTree(model, 0, 0, out);
   out << "DOF order (" << model.num_dofs() << "):";
-  for (int dof = 0; dof < model.num_dofs(); ++dof) out << " " << d.joints[model.dof_joint[dof]].name;
+  for (int dof = 0; dof < model.num_dofs(); ++dof)
+    out << " " << d.joints[model.dof_joint[dof]].name;
   out << "\n";
   out << Format("total mass %.3f kg\n", d.TotalMass(), 0, 0);
   const std::vector<double> zero(model.num_joints, 0.0);

@@ -10,7 +10,8 @@ namespace mtac::sim {
 namespace {
 
 // Capsule of length L sampled as ceil(L / spacing) + 1 spheres from one cap centre to the other.
-void AddCapsulePoints(const CollisionShape& shape, double spacing_m, std::vector<ContactPoint>& out) {
+void AddCapsulePoints(const CollisionShape& shape, double spacing_m,
+                      std::vector<ContactPoint>& out) {
   const int n = std::max(2, static_cast<int>(std::ceil(shape.length_m / spacing_m - 1e-9)) + 1);
   for (int i = 0; i < n; ++i) {
     const double s = -0.5 * shape.length_m + shape.length_m * i / (n - 1);
@@ -30,7 +31,8 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
   model.config = config;
   const RobotDescription& d = model.description;
   const std::string& src = d.source;
-  if (const std::string problem = config.Validate(); !problem.empty()) throw Error("sim: " + problem);
+  if (const std::string problem = config.Validate(); !problem.empty())
+    throw Error("sim: " + problem);
   model.num_joints = static_cast<int>(d.joints.size());
   model.implicit_contact = config.contact.solver == "implicit";
   model.nq = RobotModel::kQBase + model.num_joints;
@@ -44,10 +46,11 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
   for (size_t dof = 0; dof < config.joint_names.size(); ++dof) {
     const int j = d.FindJoint(config.joint_names[dof]);
     if (j < 0)
-      throw Error(src + ": sim.joint_names[" + std::to_string(dof) + "]: no revolute joint named '" +
-                  config.joint_names[dof] + "'");
+      throw Error(src + ": sim.joint_names[" + std::to_string(dof) +
+                  "]: no revolute joint named '" + config.joint_names[dof] + "'");
     for (int other : model.dof_joint)
-      if (other == j) throw Error("sim.joint_names: joint '" + config.joint_names[dof] + "' listed twice");
+      if (other == j)
+        throw Error("sim.joint_names: joint '" + config.joint_names[dof] + "' listed twice");
     model.dof_joint.push_back(j);
     model.default_joint_pos_rad[j] = config.default_joint_pos_rad[dof];
   }

@@ -17,23 +17,23 @@ namespace mtac::sim {
 
 // A sphere that can touch the terrain: a foot sphere or one sample sphere of a capsule.
 struct ContactPoint {
-  int body = 0;                   // merged body index
-  Vec3 p_BC_B = Vec3::Zero();     // sphere centre in the body frame, m
+  int body = 0;                // merged body index
+  Vec3 p_BC_B = Vec3::Zero();  // sphere centre in the body frame, m
   double radius_m = 0.0;
-  int foot = -1;                  // index into RobotModel::feet, -1 when not a foot
+  int foot = -1;  // index into RobotModel::feet, -1 when not a foot
 };
 
 struct RobotModel {
   RobotDescription description;
   SimConfig config;
-  int num_joints = 0;                  // revolute joints (= num_dofs)
-  int nq = 0;                          // 7 + num_joints
-  int nu = 0;                          // 6 + num_joints
-  bool implicit_contact = true;        // config.contact.solver == "implicit"
-  std::vector<int> dof_joint;          // DOF d -> joint index (body order)
+  int num_joints = 0;                         // revolute joints (= num_dofs)
+  int nq = 0;                                 // 7 + num_joints
+  int nu = 0;                                 // 6 + num_joints
+  bool implicit_contact = true;               // config.contact.solver == "implicit"
+  std::vector<int> dof_joint;                 // DOF d -> joint index (body order)
   std::vector<double> default_joint_pos_rad;  // per joint (body order)
-  std::vector<int> feet_point;         // foot f -> index into contact_points
-  std::vector<ContactPoint> contact_points;  // feet first, then capsule samples
+  std::vector<int> feet_point;                // foot f -> index into contact_points
+  std::vector<ContactPoint> contact_points;   // feet first, then capsule samples
   // For each body, the joint indices from the root down to the body's own joint (root: empty).
   std::vector<std::vector<int>> body_joint_chain;
 

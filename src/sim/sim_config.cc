@@ -5,7 +5,8 @@ namespace mtac::sim {
 std::string SimConfig::Validate() const {
   if (default_joint_pos_rad.size() != joint_names.size())
     return "default_joint_pos_rad: expected " + std::to_string(joint_names.size()) +
-           " values (one per joint_names entry), got " + std::to_string(default_joint_pos_rad.size());
+           " values (one per joint_names entry), got " +
+           std::to_string(default_joint_pos_rad.size());
   if (contact.solver != "implicit" && contact.solver != "explicit")
     return "contact.solver: expected one of {implicit, explicit}, got " + contact.solver;
   return "";

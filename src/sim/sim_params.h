@@ -2,26 +2,25 @@
 // Configuration of the quadruped simulator (YAML section `sim`). Field names are the YAML keys;
 // the field lists (Visit) are in sim_config.h, which needs C++20. This header is plain C++17 so
 // that the translation units including Simbody 3.7 (whose index types break C++20's rewritten
-// comparisons) can read the parameters. Defaults reproduce the previous work (legged_gym ANYmal C rough, facts sections 2 and 6) with
-// the coupled implicit contact of docs/simulation.md.
+// comparisons) can read the parameters. Defaults reproduce the previous work (legged_gym ANYmal C
+// rough, facts sections 2 and 6) with the coupled implicit contact of docs/simulation.md.
 
 #include <string>
 #include <vector>
-
 
 namespace mtac::sim {
 
 // Compliant contact against the terrain heightfield, solved implicitly (implicit_contact.h).
 struct ContactConfig {
-  double stiffness_N_per_m = 1.5e5;      // normal spring k per contact point
-  double damping_Ns_per_m = 1.5e3;       // normal damping c per contact point
+  double stiffness_N_per_m = 1.5e5;       // normal spring k per contact point
+  double damping_Ns_per_m = 1.5e3;        // normal damping c per contact point
   double friction_smoothing_mps = 0.001;  // creep speed v_eps below which friction is viscous
-  double friction = 1.0;                 // default Coulomb coefficient mu (per robot overridable)
+  double friction = 1.0;                  // default Coulomb coefficient mu (per robot overridable)
   // "implicit": the coupled solve of implicit_contact.h; "explicit": forces from the velocities
   // at the step start (stable only for small dt_s; the accuracy reference of docs/simulation.md).
   std::string solver = "implicit";
-  int friction_passes = 3;               // re-solves that refresh stick slopes from F_n
-  int delassus_refresh_steps = 4;        // rebuild A = J M^-1 J^T every this many physics steps
+  int friction_passes = 3;                // re-solves that refresh stick slopes from F_n
+  int delassus_refresh_steps = 4;         // rebuild A = J M^-1 J^T every this many physics steps
   double capsule_sample_spacing_m = 0.1;  // capsules are sampled as spheres at most this far apart
   template <class V>
   void Visit(V& v);  // field list, defined in sim_config.h
@@ -29,22 +28,22 @@ struct ContactConfig {
 
 struct SimConfig {
   std::string urdf = "configs/robots/anymal_c.urdf";  // robot description
-  double dt_s = 0.005;                                 // physics step
-  int decimation = 4;                                  // physics steps per control step (50 Hz)
-  double gravity_mps2 = 9.81;                          // along -z of the world frame G
+  double dt_s = 0.005;                                // physics step
+  int decimation = 4;                                 // physics steps per control step (50 Hz)
+  double gravity_mps2 = 9.81;                         // along -z of the world frame G
   // DOF order of actions, observations and logs (facts 2: LF, LH, RF, RH x HAA, HFE, KFE).
-  std::vector<std::string> joint_names = {"LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE",
-                                          "LH_KFE", "RF_HAA", "RF_HFE", "RF_KFE", "RH_HAA",
-                                          "RH_HFE", "RH_KFE"};
+  std::vector<std::string> joint_names = {"LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA",
+                                          "LH_HFE", "LH_KFE", "RF_HAA", "RF_HFE",
+                                          "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"};
   // URDF links carrying the foot spheres, in foot order.
   std::vector<std::string> foot_links = {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"};
   // Default joint angles in joint_names order, rad.
   std::vector<double> default_joint_pos_rad = {0.0, 0.4, -0.8, 0.0, -0.4, 0.8,
                                                0.0, 0.4, -0.8, 0.0, -0.4, 0.8};
-  double action_scale = 0.5;            // q* = q_default + action_scale * a
-  double kp_Nm_per_rad = 80.0;          // PD stiffness
-  double kd_Nms_per_rad = 2.0;          // PD damping
-  double torque_limit_Nm = 80.0;        // |tau| clip
+  double action_scale = 0.5;                  // q* = q_default + action_scale * a
+  double kp_Nm_per_rad = 80.0;                // PD stiffness
+  double kd_Nms_per_rad = 2.0;                // PD damping
+  double torque_limit_Nm = 80.0;              // |tau| clip
   double joint_speed_limit_rad_per_s = 20.0;  // no torque pushing a joint faster than this
   // Added base masses are quantised to this step (mass is Simbody topology: one System per value).
   double added_mass_step_kg = 1.0;

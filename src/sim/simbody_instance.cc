@@ -40,8 +40,8 @@ std::unique_ptr<SimbodyInstance> BuildSimbodyInstance(const RobotModel& model,
     }
     const SimTK::Body::Rigid body(ToSimTKMass(mass));
     if (b == 0) {
-      inst->mobod.push_back(SimTK::MobilizedBody::Free(inst->matter.Ground(), SimTK::Transform(), body,
-                                                       SimTK::Transform()));
+      inst->mobod.push_back(SimTK::MobilizedBody::Free(inst->matter.Ground(), SimTK::Transform(),
+                                                       body, SimTK::Transform()));
     } else {
       const JointDescription& joint = d.joints[d.bodies[b].joint];
       // Pin rotates about z of F and M: align z with the joint axis.

@@ -41,13 +41,15 @@ class Builder {
     b.merged_links.push_back(link.name);
     b.X_BL.push_back(X_BL);
     b.mass = CombineMass(b.mass, TransformMass(LinkMass(link), X_BL));
-    for (const auto& collision : link.collision_array) AddCollision(*collision, link.name, body, X_BL);
+    for (const auto& collision : link.collision_array)
+      AddCollision(*collision, link.name, body, X_BL);
     for (const auto& joint : link.child_joints) {
-      const auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
-                                      [&](const auto& l) { return l->name == joint->child_link_name; });
+      const auto child =
+          std::find_if(link.child_links.begin(), link.child_links.end(),
+                       [&](const auto& l) { return l->name == joint->child_link_name; });
       if (child == link.child_links.end())
-        throw Error(source_ + ": joint '" + joint->name + "': child link '" + joint->child_link_name +
-                    "' not found");
+        throw Error(source_ + ": joint '" + joint->name + "': child link '" +
+                    joint->child_link_name + "' not found");
       const Transform X_BJ = X_BL * ToTransform(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED) {
         AddLink(**child, body, X_BJ);
@@ -62,7 +64,8 @@ class Builder {
   }
 
  private:
-  void AddJoint(const urdf::Joint& joint, const urdf::Link& child, int parent, const Transform& X_PJ) {
+  void AddJoint(const urdf::Joint& joint, const urdf::Link& child, int parent,
+                const Transform& X_PJ) {
     JointDescription j;
     j.name = joint.name;
     j.parent_body = parent;
@@ -70,7 +73,8 @@ class Builder {
     j.X_PJ = X_PJ;
     const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-9))
-      throw Error(source_ + ": joint '" + joint.name + "': expected a non-zero <axis xyz>, got 0 0 0");
+      throw Error(source_ + ": joint '" + joint.name +
+                  "': expected a non-zero <axis xyz>, got 0 0 0");
     j.axis_J = axis.normalized();
     if (joint.limits) {
       j.effort_limit_Nm = joint.limits->effort;

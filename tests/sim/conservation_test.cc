@@ -26,7 +26,8 @@ TEST_CASE("free-floating robot conserves energy and momenta", "[sim]") {
   REQUIRE(m0.kinetic_energy_J > 1.0);
   batch.StepPhysics(5000);  // 0.5 s
   const RobotMomentum m1 = CalcRobotMomentum(*model, batch.data(0));
-  // Semi-implicit Euler at 0.1 ms: measured relative drifts are below 1e-4; the bounds are 1e-3.
+  // Semi-implicit Euler at 0.1 ms: measured relative drifts 7e-5 (energy), 1.3e-4 and
+  // 1.2e-4 (momenta); the bounds are 1e-3.
   CHECK(std::abs(m1.kinetic_energy_J - m0.kinetic_energy_J) < 1e-3 * m0.kinetic_energy_J);
   CHECK((m1.linear_momentum_G - m0.linear_momentum_G).norm() < 1e-3 * m0.linear_momentum_G.norm());
   CHECK((m1.angular_momentum_Cm_G - m0.angular_momentum_Cm_G).norm() <
@@ -34,9 +35,12 @@ TEST_CASE("free-floating robot conserves energy and momenta", "[sim]") {
   // The centre of mass moves uniformly: p(t) = p(0) + P / m t.
   const Vec3 expected = m0.p_GCm_G + m0.linear_momentum_G / model->description.TotalMass() * 0.5;
   CHECK((m1.p_GCm_G - expected).norm() < 1e-4);
-  WARN("relative drift over 0.5 s: energy " << (m1.kinetic_energy_J / m0.kinetic_energy_J - 1)
-       << ", linear momentum " << (m1.linear_momentum_G - m0.linear_momentum_G).norm() / m0.linear_momentum_G.norm()
-       << ", angular momentum " << (m1.angular_momentum_Cm_G - m0.angular_momentum_Cm_G).norm() / m0.angular_momentum_Cm_G.norm());
+  WARN("relative drift over 0.5 s: energy "
+       << (m1.kinetic_energy_J / m0.kinetic_energy_J - 1) << ", linear momentum "
+       << (m1.linear_momentum_G - m0.linear_momentum_G).norm() / m0.linear_momentum_G.norm()
+       << ", angular momentum "
+       << (m1.angular_momentum_Cm_G - m0.angular_momentum_Cm_G).norm() /
+              m0.angular_momentum_Cm_G.norm());
 }
 
 }  // namespace

@@ -8,9 +8,8 @@ namespace mtac::sim {
 namespace {
 
 terrain::Heightfield Bumpy() {
-  return test::MakeField(61, 61, 0.1, [](double x, double y) {
-    return 0.03 * std::sin(7.0 * x) * std::cos(5.0 * y);
-  });
+  return test::MakeField(
+      61, 61, 0.1, [](double x, double y) { return 0.03 * std::sin(7.0 * x) * std::cos(5.0 * y); });
 }
 
 // Runs 6 robots with per-robot random actions, frictions and masses; returns all q and u.
@@ -60,7 +59,8 @@ TEST_CASE("reset restores the exact initial state and replays identically", "[si
   s.joint_pos_rad = {0.1, 0.5, -0.9, -0.1, -0.5, 0.9, 0.1, 0.5, -0.9, -0.1, -0.5, 0.9};
   batch.SetInitialState(0, s);
   const std::vector<double> q0 = batch.data(0).q, u0 = batch.data(0).u;
-  const std::vector<double> action = {0.3, -0.2, 0.1, 0.0, 0.4, -0.4, 0.2, 0.2, -0.1, 0.1, 0.0, 0.3};
+  const std::vector<double> action = {0.3, -0.2, 0.1,  0.0, 0.4, -0.4,
+                                      0.2, 0.2,  -0.1, 0.1, 0.0, 0.3};
   auto run = [&] {
     batch.SetAction(0, action.data());
     for (int k = 0; k < 20; ++k) batch.Step();

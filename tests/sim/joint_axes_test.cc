@@ -14,7 +14,8 @@ TEST_CASE("joint axes: HAA +x, HFE and KFE +y; positive HFE swings every foot ba
   for (int leg = 0; leg < 4; ++leg) {
     for (int k = 0; k < 3; ++k) {
       const int j = model->dof_joint[3 * leg + k];
-      const Vec3 axis_G = (X0[d.joints[j].parent_body] * d.joints[j].X_PJ).linear() * d.joints[j].axis_J;
+      const Vec3 axis_G =
+          (X0[d.joints[j].parent_body] * d.joints[j].X_PJ).linear() * d.joints[j].axis_J;
       const Vec3 expected = k == 0 ? Vec3::UnitX() : Vec3::UnitY();
       CHECK((axis_G - expected).norm() < 1e-5);
     }

@@ -29,7 +29,8 @@ inline terrain::Heightfield MakeField(int nx, int ny, double cell_m,
   f.height_m.resize(static_cast<size_t>(nx) * ny);
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 0; iy < ny; ++iy)
-      f.at(ix, iy) = static_cast<float>(height(f.origin_x_m + ix * cell_m, f.origin_y_m + iy * cell_m));
+      f.at(ix, iy) =
+          static_cast<float>(height(f.origin_x_m + ix * cell_m, f.origin_y_m + iy * cell_m));
   return f;
 }
 

@@ -23,7 +23,7 @@ SlopeRun RunSled(double slope_rad, double mu) {
   RobotBatch batch(model, &field, 1, 1);
   batch.SetFriction(0, mu);
   InitialState s;
-  s.q_GB = Eigen::AngleAxisd(-slope_rad, Vec3::UnitY());  // body x along the slope
+  s.q_GB = Eigen::AngleAxisd(-slope_rad, Vec3::UnitY());       // body x along the slope
   s.p_GB_G = Vec3(0, 0, 0.13 / std::cos(slope_rad) - 0.0005);  // feet just touching
   batch.SetInitialState(0, s);
   const int steps_per_s = static_cast<int>(1.0 / model->config.dt_s);

@@ -55,7 +55,8 @@ TEST_CASE("dropped from 0.6 m the robot comes to rest without NaN or tunnelling"
 TEST_CASE("on a stair edge a foot is carried by the upper step", "[sim]") {
   const auto model = test::AnymalModel();
   // A 0.1 m step up at x = 0.3 (2 cm cells): the front feet (x = 0.46) stand on it.
-  const auto field = test::MakeField(151, 81, 0.02, [](double x, double) { return x > 0.3 ? 0.1 : 0.0; });
+  const auto field =
+      test::MakeField(151, 81, 0.02, [](double x, double) { return x > 0.3 ? 0.1 : 0.0; });
   RobotBatch batch(model, &field, 1, 1);
   InitialState s;
   s.p_GB_G = Vec3(0, 0, 0.62);

@@ -70,7 +70,8 @@ TEST_CASE("bad robot descriptions give one-line errors naming the file", "[sim]"
                     "bad.urdf: not a valid URDF (urdfdom could not parse it)");
   const RobotDescription two = LoadUrdf(test::SourcePath("tests/data/two_link.urdf"));
   SimConfig config;  // ANYmal's 12 joints and four feet
-  CHECK_THROWS_WITH(BuildRobotModel(two, config), Contains("has 1 revolute joints but sim.joint_names lists 12"));
+  CHECK_THROWS_WITH(BuildRobotModel(two, config),
+                    Contains("has 1 revolute joints but sim.joint_names lists 12"));
   config.joint_names = {"knee"};
   config.default_joint_pos_rad = {0.0};
   CHECK_THROWS_WITH(BuildRobotModel(two, config),
