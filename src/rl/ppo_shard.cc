@@ -17,6 +17,7 @@ PpoShard::PpoShard(const ActorCritic& model, int max_rows, Rng action_noise_rng)
       d_value_(max_rows),
       d_std_(model.action_size()),
       gradient_(model.flat_size(), 0.0f),
+      gaussian_(model.action_size()),
       action_noise_rng_(action_noise_rng),
       max_rows_(max_rows) {}
 
@@ -79,6 +80,7 @@ void PpoShard::AccumulateMinibatchGradient(const ActorCritic& model, const Rollo
   std::fill(gradient_.begin(), gradient_.end(), 0.0f);
   std::fill(d_std_.begin(), d_std_.end(), 0.0);
   loss_sums_ = {};
+  gaussian_.Set(model.action_std(), storage.action_std_.data());
   for (int start = 0; start < count; start += max_rows_)
     AccumulateChunk(model, storage, config, indices + start, std::min(max_rows_, count - start),
                     minibatch_size);
@@ -99,14 +101,14 @@ void PpoShard::AccumulateChunk(const ActorCritic& model, const RolloutStorage& s
   model.actor().Forward(model.params(), obs, actor_workspace_);
   model.critic().Forward(model.params(), obs, critic_workspace_);
   // 2. Per-sample loss terms and their derivatives with respect to mean, std and value.
-  const float* std = model.action_std();
+  const GaussianBatchTerms& gaussian = gaussian_;
   const double weight = 1.0 / minibatch_size;
   for (int r = 0; r < rows; ++r) {
     const int64_t k = indices[r];
     const float* mean = actor_workspace_.output().data() + static_cast<size_t>(r) * act_size;
     const float* action = storage.action(k);
     // ratio = pi(a | s) / pi_old(a | s) = exp(log pi - log pi_old)
-    const double log_prob = GaussianLogProb(action, mean, std, act_size);
+    const double log_prob = gaussian.LogProb(action, mean);
     const double ratio = std::exp(log_prob - storage.log_probs_[k]);
     const LossTerm surrogate = ClippedSurrogate(ratio, storage.advantages_[k], config.clip_param);
     const double value = critic_workspace_.output()(r, 0);
@@ -114,13 +116,12 @@ void PpoShard::AccumulateChunk(const ActorCritic& model, const RolloutStorage& s
                                           config.clip_param, config.use_clipped_value_loss);
     loss_sums_.surrogate += surrogate.loss;
     loss_sums_.value += value_term.loss;
-    loss_sums_.kl +=
-        GaussianKl(storage.action_mean(k), storage.action_std_.data(), mean, std, act_size);
+    loss_sums_.kl += gaussian.Kl(storage.action_mean(k), mean);
     // d surrogate / d log pi = d surrogate / d ratio * ratio
     float* d_mean = d_mean_.data() + static_cast<size_t>(r) * act_size;
     std::fill_n(d_mean, act_size, 0.0f);
-    AddGaussianLogProbGradient(action, mean, std, act_size, weight * surrogate.derivative * ratio,
-                               d_mean, d_std_.data());
+    gaussian.AddLogProbGradient(action, mean, weight * surrogate.derivative * ratio, d_mean,
+                                d_std_.data());
     d_value_[r] = static_cast<float>(weight * config.value_loss_coef * value_term.derivative);
   }
   // 3. Back-propagate into this shard's gradient buffer.

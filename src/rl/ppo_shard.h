@@ -8,6 +8,7 @@
 
 #include "core/rng.h"
 #include "rl/actor_critic.h"
+#include "rl/gaussian.h"
 #include "rl/mlp.h"
 #include "rl/ppo_config.h"
 #include "rl/rollout_storage.h"
@@ -69,6 +70,7 @@ class PpoShard {
   std::vector<double> d_std_;   // (action_size) d loss / d std, accumulated in double
   AlignedFloats gradient_;      // flat, same layout as the parameters
   LossSums loss_sums_;
+  GaussianBatchTerms gaussian_;  // std constants of the current minibatch
   Rng action_noise_rng_;
   int max_rows_ = 0;
 };

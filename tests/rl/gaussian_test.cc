@@ -52,5 +52,28 @@ TEST_CASE("Gaussian log-probability gradient matches finite differences", "[gaus
   }
 }
 
+TEST_CASE("GaussianBatchTerms equals the per-sample formulas", "[gaussian]") {
+  const int n = 3;
+  const std::vector<float> action = {0.3f, -1.2f, 2.3f}, mean = {0.1f, 0.4f, 1.1f};
+  const std::vector<float> mean_old = {0.0f, 0.5f, 1.0f};
+  const std::vector<float> std = {0.7f, 1.3f, 0.9f}, std_old = {0.8f, 1.0f, 1.1f};
+  GaussianBatchTerms terms(n);
+  terms.Set(std.data(), std_old.data());
+  CHECK(terms.LogProb(action.data(), mean.data()) ==
+        Approx(GaussianLogProb(action.data(), mean.data(), std.data(), n)).epsilon(1e-12));
+  CHECK(terms.Kl(mean_old.data(), mean.data()) ==
+        Approx(GaussianKl(mean_old.data(), std_old.data(), mean.data(), std.data(), n))
+            .epsilon(1e-12));
+  std::vector<float> d_mean_a(n, 0.0f), d_mean_b(n, 0.0f);
+  std::vector<double> d_std_a(n, 0.0), d_std_b(n, 0.0);
+  terms.AddLogProbGradient(action.data(), mean.data(), 0.3, d_mean_a.data(), d_std_a.data());
+  AddGaussianLogProbGradient(action.data(), mean.data(), std.data(), n, 0.3, d_mean_b.data(),
+                             d_std_b.data());
+  for (int j = 0; j < n; ++j) {
+    CHECK(d_mean_a[j] == Approx(d_mean_b[j]).epsilon(1e-6));
+    CHECK(d_std_a[j] == Approx(d_std_b[j]).epsilon(1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace mtac::rl
