@@ -1,0 +1,72 @@
+// Heap allocations in the step loop, counted by a global operator new in this test binary.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "sim/implicit_contact.h"
+#include "sim/thread_pool.h"
+#include "sim_test_util.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mtac::sim {
+namespace {
+
+TEST_CASE("the contact solve and the thread pool allocate nothing", "[sim]") {
+  ContactConfig contact;
+  ContactProblem p;
+  p.num_points = 4;
+  p.A = ContactMatrix::Identity(12, 12) * 2.0;
+  p.A(0, 3) = p.A(3, 0) = 0.5;
+  p.v_free = ContactVector::Constant(12, -0.1);
+  for (int i = 0; i < 4; ++i) {
+    p.normal_G[i] = Vec3::UnitZ();
+    p.penetration_m[i] = 1e-3 * (i + 1);
+  }
+  ContactVector F(12);
+  ThreadPool pool(2);
+  std::atomic<int> calls{0};
+  auto job = [&](int) { calls.fetch_add(1); };
+  pool.Run(job);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 10; ++k) {
+    SolveImplicitContact(p, contact, 0.8, 0.005, F);
+    pool.Run(job);
+  }
+  CHECK(g_allocations.load() - before == 0);
+  CHECK(calls.load() == 22);
+  CHECK(F(2) > 0.0);  // the first point pushes
+}
+
+// Simbody's own operators (realize, the residual-force operator) allocate internal temporaries
+// (about 34 per physics step, docs/simulation.md); mtac's part of the step does not.
+TEST_CASE("stepping a batch allocates only inside Simbody, a fixed amount per step", "[sim]") {
+  const auto model = test::AnymalModel();
+  const auto field = test::FlatField();
+  RobotBatch batch(model, &field, 1, 1);
+  for (int k = 0; k < 50; ++k) batch.Step();  // standing: four feet in contact
+  long counts[2];
+  for (long& count : counts) {
+    const long before = g_allocations.load();
+    batch.StepPhysics(20);
+    count = g_allocations.load() - before;
+  }
+  CHECK(counts[0] == counts[1]);  // no growth over time
+  CHECK(counts[0] <= 20 * 40);
+  WARN("heap allocations per physics step (inside Simbody): " << counts[0] / 20.0);
+}
+
+}  // namespace
+}  // namespace mtac::sim
