@@ -12,3 +12,15 @@ terrain:
   test_map:
     num_maps: 1
     num_sections: 2
+train_expert:
+  env:
+    num_envs: 8
+    episode_length_s: 2.0
+  ppo:
+    num_steps_per_env: 8
+    num_mini_batches: 2
+    actor_hidden_dims: [32, 32]
+    critic_hidden_dims: [32, 32]
+  train:
+    max_iterations: 2
+    save_interval: 1

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "cli/terrain_command.h"
+#include "cli/train_expert_command.h"
 #include "core/error.h"
 #include "core/version.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
                                         (mtac::version_info::kGitDirty ? ", dirty)" : ")"));
   app.require_subcommand(1);
   mtac::cli::AddTerrainCommand(app);
+  mtac::cli::AddTrainExpertCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

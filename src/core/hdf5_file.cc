@@ -8,6 +8,9 @@
 namespace mtac::h5 {
 namespace {
 
+// Arrays of at least this many elements are compressed.
+constexpr hsize_t kCompressMinElements = 4096;
+
 // HDF5 prints its own error stack to stderr by default; mtac reports errors itself.
 void SilenceHdf5() {
   static const bool silenced = [] {
@@ -113,13 +116,20 @@ template <class T>
 void Writer::WriteArray(const std::string& name, const T* data, const std::vector<hsize_t>& dims) {
   hid_t space = Dataspace(dims);
   hid_t lcpl = IntermediateGroups();
-  hid_t dset =
-      H5Dcreate2(file_, name.c_str(), NativeType<T>(), space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  // Large arrays are stored as one chunk with byte shuffling and deflate (lossless).
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (count >= kCompressMinElements && !dims.empty()) {
+    H5Pset_chunk(dcpl, static_cast<int>(dims.size()), dims.data());
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 4);
+  }
+  hid_t dset = H5Dcreate2(file_, name.c_str(), NativeType<T>(), space, lcpl, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
   H5Pclose(lcpl);
   H5Sclose(space);
   if (dset < 0) throw Error(path_.string() + ": cannot create dataset " + name);
-  hsize_t count = 1;
-  for (hsize_t d : dims) count *= d;
   herr_t status =
       count == 0 ? 0 : H5Dwrite(dset, NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   H5Dclose(dset);

@@ -7,7 +7,8 @@
 // root attributes `schema` and `schema_version` (see core/provenance.h).
 //
 // Names are HDF5 paths ("/tiles/difficulty"); intermediate groups are created on write. Arrays
-// are stored in C (row-major) order with the given dims. Every error is an mtac::Error naming the
+// are stored in C (row-major) order with the given dims (arrays of 4096 or more elements
+// compressed: shuffle + deflate, lossless). Every error is an mtac::Error naming the
 // file and the object.
 
 #include <hdf5.h>

@@ -7,6 +7,7 @@ target_include_directories(mtac_env_api INTERFACE ${CMAKE_SOURCE_DIR}/src)
 # vectorised environment over the simulator).
 add_library(mtac_env STATIC
   commands.cc
+  env_state_io.cc
   feet_air_time.cc
   locomotion_env.cc
   observations.cc

@@ -18,6 +18,12 @@ double FeetAirTime::Update(const bool* contact, double dt_s, double target_air_t
   return reward;
 }
 
+void FeetAirTime::RestoreFoot(int foot, bool last_contact, double air_time_s, double last_swing_s) {
+  last_contact_[foot] = last_contact;
+  air_time_s_[foot] = air_time_s;
+  last_swing_s_[foot] = last_swing_s;
+}
+
 void FeetAirTime::Reset() {
   std::fill(last_contact_.begin(), last_contact_.end(), false);
   std::fill(air_time_s_.begin(), air_time_s_.end(), 0.0);

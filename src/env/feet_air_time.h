@@ -19,6 +19,10 @@ class FeetAirTime {
   const std::vector<double>& last_swing_times_s() const { return last_swing_s_; }
   void Reset();
   double air_time_s(int foot) const { return air_time_s_[foot]; }
+  bool last_contact(int foot) const { return last_contact_[foot]; }
+  // Restores one foot's state exactly (environment checkpoints).
+  void RestoreFoot(int foot, bool last_contact, double air_time_s, double last_swing_s);
+  int num_feet() const { return static_cast<int>(air_time_s_.size()); }
 
  private:
   std::vector<bool> last_contact_;

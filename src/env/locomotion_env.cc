@@ -278,6 +278,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     ComputeRewardTerms(config_.rewards, in, dt_s_, terms);
     out.rewards[i] = static_cast<float>(CombineRewards(config_.rewards, terms, dt_s_, weighted));
     for (int t = 0; t < kNumRewardTerms; ++t) r.episode_terms[t] += weighted[t];
+    stats_.sum_reward += out.rewards[i];
     // Statistics.
     ++stats_.num_steps;
     stats_.sum_lin_vel_error_mps +=

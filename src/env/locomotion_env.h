@@ -11,8 +11,10 @@
 #include <array>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "core/hdf5_file.h"
 #include "core/rng.h"
 #include "env/env_config.h"
 #include "env/feet_air_time.h"
@@ -28,6 +30,7 @@ struct EnvStatistics {
   long num_steps = 0;                  // robot steps
   long num_episodes = 0;               // episodes ended (terminated or timed out)
   long num_terminations = 0;           // episodes ended by a termination (falls)
+  double sum_reward = 0.0;             // step rewards
   double sum_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy| per robot step
   double sum_yaw_rate_error_rad_per_s = 0.0;
   double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step
@@ -58,6 +61,11 @@ class LocomotionEnv final : public VecEnv {
   void SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double yaw_rad);
 
   EnvStatistics TakeStatistics();
+  // The complete state of every robot and of the simulator (env_state_io.cc), so that training
+  // resumed from a checkpoint continues exactly as the uninterrupted run. LoadState expects an
+  // environment built with the same config, model and terrain.
+  void SaveState(h5::Writer& writer, const std::string& group) const;
+  void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
   const sim::RobotBatch& batch() const { return batch_; }
   double dt_s() const { return dt_s_; }

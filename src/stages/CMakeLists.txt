@@ -1,3 +1,9 @@
-add_library(mtac_stages STATIC terrain_stage.cc)
-target_link_libraries(mtac_stages PUBLIC mtac_terrain)
+add_library(mtac_stages STATIC
+  policy_file.cc
+  policy_inference.cc
+  terrain_stage.cc
+  train_expert_config.cc
+  train_expert_stage.cc
+  training_log.cc)
+target_link_libraries(mtac_stages PUBLIC mtac_terrain mtac_env mtac_rl)
 mtac_warnings(mtac_stages)

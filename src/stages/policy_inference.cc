@@ -1,0 +1,26 @@
+#include "stages/policy_inference.h"
+
+#include <algorithm>
+
+namespace mtac::stages {
+
+PolicyInference::PolicyInference(const rl::ActorCritic& model, int max_rows)
+    : model_(model), workspace_(model.actor().shape(), max_rows) {}
+
+void PolicyInference::Act(const float* observations, int rows, float* actions) {
+  const int obs_size = model_.shape().observation_size;
+  const int act_size = model_.action_size();
+  for (int first = 0; first < rows; first += workspace_.max_rows()) {
+    const int n = std::min(workspace_.max_rows(), rows - first);
+    model_.actor().Forward(
+        model_.params(),
+        rl::ConstMatrixMap(observations + static_cast<size_t>(first) * obs_size, n, obs_size),
+        workspace_);
+    const rl::ConstMatrixMap out = workspace_.output();
+    for (int r = 0; r < n; ++r)
+      for (int k = 0; k < act_size; ++k)
+        actions[static_cast<size_t>(first + r) * act_size + k] = out(r, k);
+  }
+}
+
+}  // namespace mtac::stages

@@ -1,0 +1,19 @@
+#include "stages/train_expert_config.h"
+
+namespace mtac::stages {
+
+std::string TrainExpertConfig::Validate() const {
+  if (const std::string sim_problem = sim.Validate(); !sim_problem.empty()) return sim_problem;
+  const long transitions = static_cast<long>(env.num_envs) * ppo.num_steps_per_env;
+  if (transitions < ppo.num_mini_batches)
+    return "ppo.num_mini_batches: expected at most env.num_envs * ppo.num_steps_per_env = " +
+           std::to_string(transitions) + ", got " + std::to_string(ppo.num_mini_batches);
+  if (static_cast<int>(sim.default_joint_pos_rad.size()) !=
+      static_cast<int>(sim.joint_names.size()))
+    return "sim.default_joint_pos_rad: expected one value per entry of sim.joint_names";
+  if (env.init_state.joint_pos_scale[0] > env.init_state.joint_pos_scale[1])
+    return "env.init_state.joint_pos_scale: expected [low, high] with low <= high";
+  return "";
+}
+
+}  // namespace mtac::stages

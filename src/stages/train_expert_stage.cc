@@ -1,0 +1,198 @@
+#include "stages/train_expert_stage.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "core/error.h"
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "env/locomotion_env.h"
+#include "rl/checkpoint.h"
+#include "rl/on_policy_runner.h"
+#include "sim/robot_model.h"
+#include "stages/policy_file.h"
+#include "stages/training_log.h"
+#include "terrain/terrain_file.h"
+
+namespace mtac::stages {
+namespace {
+
+std::vector<std::string> LogColumns() {
+  std::vector<std::string> columns = {"iteration",
+                                      "mean_step_reward",
+                                      "mean_episode_return",
+                                      "mean_episode_length",
+                                      "terrain_level",
+                                      "lin_vel_error_mps",
+                                      "yaw_rate_error_rad_per_s",
+                                      "joint_target_error_rad",
+                                      "fall_rate",
+                                      "mean_swing_time_s",
+                                      "touchdowns_per_robot_s",
+                                      "surrogate_loss",
+                                      "value_loss",
+                                      "entropy",
+                                      "kl",
+                                      "learning_rate",
+                                      "action_std",
+                                      "collection_time_s",
+                                      "learning_time_s",
+                                      "steps_per_s",
+                                      "wall_time_s"};
+  for (int t = 0; t < env::kNumRewardTerms; ++t)
+    columns.push_back("reward_" + std::string(env::RewardTermName(t)));
+  return columns;
+}
+
+std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistics& s, double dt_s,
+                           int num_envs, double wall_time_s) {
+  const double steps = std::max<long>(s.num_steps, 1);
+  const double episodes = std::max<long>(s.num_episodes, 1);
+  std::vector<double> row = {static_cast<double>(it.iteration),
+                             s.sum_reward / steps,
+                             it.mean_episode_return,
+                             it.mean_episode_length,
+                             s.sum_terrain_level / steps,
+                             s.sum_lin_vel_error_mps / steps,
+                             s.sum_yaw_rate_error_rad_per_s / steps,
+                             s.sum_joint_target_error_rad / steps,
+                             s.num_episodes ? s.num_terminations / episodes : 0.0,
+                             s.num_first_contacts ? s.sum_swing_time_s / s.num_first_contacts : 0.0,
+                             s.num_first_contacts / (steps * dt_s),
+                             it.update.mean_surrogate_loss,
+                             it.update.mean_value_loss,
+                             it.update.mean_entropy,
+                             it.update.mean_kl,
+                             it.update.learning_rate,
+                             it.mean_action_std,
+                             it.collection_time_s,
+                             it.learning_time_s,
+                             it.steps_per_s,
+                             wall_time_s};
+  (void)num_envs;
+  for (int t = 0; t < env::kNumRewardTerms; ++t)
+    row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
+  return row;
+}
+
+std::string Clock(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buffer;
+}
+
+std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
+  std::filesystem::path csv = policy;
+  csv.replace_extension();
+  csv += "_log.csv";
+  return csv;
+}
+
+// The stored config must equal this one except for the schedule (runs may be extended).
+void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
+  TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
+      reader.GetStringAttribute("/", "config_yaml"), reader.path().string() + ": config_yaml");
+  stored.train = config.train;
+  if (config::ToYaml(stored) != config::ToYaml(config))
+    throw Error(
+        reader.path().string() +
+        ": cannot resume: the policy was trained with another config (only train.* may change); "
+        "run without --resume to start again");
+}
+
+}  // namespace
+
+TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
+                                  const TrainExpertOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  // Everything that can fail on bad input is loaded before training starts.
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
+  std::shared_ptr<const terrain::TerrainMap> terrain;
+  std::vector<std::filesystem::path> inputs;
+  if (config.env.terrain.file != "plane") {
+    terrain = std::make_shared<const terrain::TerrainMap>(
+        terrain::ReadTerrainFile(config.env.terrain.file));
+    inputs.push_back(config.env.terrain.file);
+  }
+  std::unique_ptr<h5::Reader> resume_from;
+  if (options.resume) {
+    resume_from = std::make_unique<h5::Reader>(
+        h5::Reader::OpenArtifact(options.out, kPolicySchema, kPolicySchemaVersion));
+    CheckResumable(*resume_from, config);
+  }
+
+  env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
+  rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
+  TrainingLog log(LogColumns());
+  double wall_offset_s = 0.0;
+  if (resume_from) {
+    rl::ReadLearnerState(*resume_from, runner);
+    environment.LoadState(*resume_from, "/env_state");
+    log.Read(*resume_from, "/log");
+    log.Truncate(static_cast<size_t>(runner.iteration()));
+    if (log.num_rows() > 0) wall_offset_s = log.column("wall_time_s").back();
+    resume_from.reset();
+  }
+
+  const auto save = [&] {
+    h5::Writer w(options.out);
+    WriteProvenance(w, {kPolicySchema, kPolicySchemaVersion, "train-expert",
+                        kTrainExpertStageVersion, config_yaml, config.seed, inputs});
+    w.SetAttribute("/", "name", config.name);
+    w.SetAttribute("/", "observation_size", static_cast<int64_t>(environment.observation_size()));
+    w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
+    w.SetAttribute("/", "joint_names", model->config.joint_names);
+    rl::WriteLearnerState(runner, w);
+    log.Write(w, "/log");
+    environment.SaveState(w, "/env_state");
+    w.Commit();
+    log.WriteCsv(CsvPathFor(options.out));
+  };
+
+  TrainExpertSummary summary;
+  const int64_t first = runner.iteration();
+  const auto session_start = std::chrono::steady_clock::now();
+  while (runner.iteration() < config.train.max_iterations) {
+    const rl::IterationStats it = runner.RunIteration();
+    const env::EnvStatistics s = environment.TakeStatistics();
+    const double wall =
+        wall_offset_s +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::vector<double> row = LogRow(it, s, environment.dt_s(), config.env.num_envs, wall);
+    log.Append(row);
+    summary.final_mean_reward = row[1];
+    summary.final_terrain_level = row[4];
+    summary.final_lin_vel_error_mps = row[5];
+    const bool last = runner.iteration() >= config.train.max_iterations;
+    const bool stop = options.stop && options.stop->load();
+    if (!options.quiet) {
+      const double session =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
+      const double per_iteration = session / static_cast<double>(runner.iteration() - first);
+      std::printf(
+          "%s it %lld/%d | reward/step %.4f | return %.2f | len %.0f | level %.2f | v_err %.3f m/s "
+          "| "
+          "falls %.3f | swing %.2f s | kl %.4f lr %.1e std %.3f | %.0f steps/s | %s elapsed, ETA "
+          "%s\n",
+          config.name.c_str(), static_cast<long long>(it.iteration), config.train.max_iterations,
+          row[1], it.mean_episode_return, it.mean_episode_length, row[4], row[5], row[8], row[9],
+          it.update.mean_kl, it.update.learning_rate, it.mean_action_std, it.steps_per_s,
+          Clock(wall).c_str(),
+          Clock(per_iteration * (config.train.max_iterations - runner.iteration())).c_str());
+      std::fflush(stdout);
+    }
+    if (last || stop || runner.iteration() % config.train.save_interval == 0) save();
+    if (stop && !last) {
+      summary.interrupted = true;
+      break;
+    }
+  }
+  summary.iterations_done = runner.iteration();
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace mtac::stages

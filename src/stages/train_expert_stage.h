@@ -1,0 +1,34 @@
+#pragma once
+// Stage 2, `mtac train-expert`: PPO on the locomotion environment for one expert (or the
+// generalist), writing artifacts/policies/NAME.h5 every save_interval iterations and at the end,
+// and its training log as NAME_log.csv beside it.
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "stages/train_expert_config.h"
+
+namespace mtac::stages {
+
+struct TrainExpertOptions {
+  std::filesystem::path out;                // the policy file
+  bool resume = false;                      // continue from `out` (its config must match)
+  int num_threads = 2;                      // results do not depend on it
+  bool quiet = false;                       // no progress lines
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
+};
+
+struct TrainExpertSummary {
+  int64_t iterations_done = 0;
+  bool interrupted = false;
+  double wall_time_s = 0.0;
+  double final_mean_reward = 0.0;  // per step, last iteration
+  double final_terrain_level = 0.0;
+  double final_lin_vel_error_mps = 0.0;
+};
+
+TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
+                                  const TrainExpertOptions& options);
+
+}  // namespace mtac::stages

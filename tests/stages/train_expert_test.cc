@@ -1,0 +1,122 @@
+// train-expert end to end on a tiny flat-ground config: a valid policy file, resume equal to an
+// uninterrupted run bit for bit, and bad input rejected before training starts.
+
+#include "stages/train_expert_stage.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "stages/policy_file.h"
+#include "test_util.h"
+
+using namespace mtac::stages;
+
+namespace {
+
+TrainExpertConfig Tiny(int iterations) {
+  TrainExpertConfig c = mtac::config::LoadFromText<TrainExpertConfig>(R"(
+name: tiny
+seed: 3
+sim: {urdf: )" + std::string(MTAC_SOURCE_DIR) + R"(/configs/robots/anymal_c.urdf}
+env:
+  num_envs: 4
+  episode_length_s: 0.3
+  terrain: {file: plane, curriculum: false}
+  domain_rand: {push_interval_s: 0.2}
+ppo:
+  num_steps_per_env: 6
+  num_mini_batches: 2
+  actor_hidden_dims: [16]
+  critic_hidden_dims: [16]
+  init_noise_std: 0.3
+train: {save_interval: 1}
+)",
+                                                                      "tiny.yaml");
+  c.train.max_iterations = iterations;
+  return c;
+}
+
+TrainExpertSummary Train(const TrainExpertConfig& c, const std::filesystem::path& out,
+                         bool resume) {
+  TrainExpertOptions o;
+  o.out = out;
+  o.resume = resume;
+  o.quiet = true;
+  o.num_threads = 2;
+  return RunTrainExpert(c, mtac::config::ToYaml(c), o);
+}
+
+template <class T>
+std::vector<T> Read(const std::filesystem::path& path, const std::string& name) {
+  return mtac::h5::Reader(path).ReadArray<T>(name).data;
+}
+
+}  // namespace
+
+TEST_CASE("A tiny training run writes a loadable policy with provenance and a log",
+          "[stages][train_expert]") {
+  mtac::testing::TempDir dir("train_expert_run");
+  const auto out = dir / "tiny.h5";
+  const TrainExpertSummary s = Train(Tiny(2), out, false);
+  CHECK(s.iterations_done == 2);
+  const LoadedPolicy policy = LoadPolicy(out);
+  CHECK(policy.observation_size == 48);
+  CHECK(policy.action_size == 12);
+  CHECK(policy.iteration == 2);
+  CHECK(policy.config.name == "tiny");
+  const auto p = mtac::ReadProvenance(mtac::h5::Reader(out));
+  CHECK(p.schema == "mtac.policy");
+  CHECK(p.stage == "train-expert");
+  CHECK(Read<double>(out, "/log/iteration") == std::vector<double>{1.0, 2.0});
+  CHECK(std::filesystem::exists(dir / "tiny_log.csv"));
+}
+
+TEST_CASE("Resuming after k iterations equals the uninterrupted run bit for bit",
+          "[stages][train_expert][resume]") {
+  mtac::testing::TempDir dir("train_expert_resume");
+  const auto straight = dir / "straight.h5";
+  const auto resumed = dir / "resumed.h5";
+  Train(Tiny(4), straight, false);
+  Train(Tiny(2), resumed, false);
+  Train(Tiny(4), resumed, true);
+  mtac::h5::Reader a(straight), b(resumed);
+  for (const char* name :
+       {"/actor/layer_0/weight", "/actor/layer_1/bias", "/critic/layer_0/weight", "/policy/std",
+        "/optimizer/exp_avg/actor/layer_0/weight", "/optimizer/exp_avg_sq/policy/std"}) {
+    INFO(name);
+    REQUIRE(a.Has(name));
+    CHECK(a.ReadArray<float>(name).data == b.ReadArray<float>(name).data);
+  }
+  CHECK(a.ReadScalar<double>("/optimizer/learning_rate") ==
+        b.ReadScalar<double>("/optimizer/learning_rate"));
+  for (const char* name :
+       {"/env_state/sim/q", "/env_state/sim/u", "/env_state/robot_scalars", "/env_state/action",
+        "/log/mean_step_reward", "/log/kl", "/log/lin_vel_error_mps"}) {
+    INFO(name);
+    CHECK(a.ReadArray<double>(name).data == b.ReadArray<double>(name).data);
+  }
+  CHECK(a.ReadArray<float>("/env_state/observations").data ==
+        b.ReadArray<float>("/env_state/observations").data);
+}
+
+TEST_CASE("Bad input fails before training, naming the file", "[stages][train_expert]") {
+  mtac::testing::TempDir dir("train_expert_bad");
+  TrainExpertConfig c = Tiny(1);
+  c.env.terrain.file = (dir / "missing_terrain.h5").string();
+  CHECK_THROWS_WITH(Train(c, dir / "x.h5", false),
+                    Catch::Contains("missing_terrain.h5: file not found"));
+  c = Tiny(1);
+  c.sim.urdf = (dir / "missing.urdf").string();
+  CHECK_THROWS_WITH(Train(c, dir / "x.h5", false), Catch::Contains("missing.urdf"));
+  CHECK_FALSE(std::filesystem::exists(dir / "x.h5"));
+  // Resuming with another config is refused.
+  Train(Tiny(1), dir / "y.h5", false);
+  TrainExpertConfig other = Tiny(2);
+  other.env.rewards.scales.torques = -1.0;
+  CHECK_THROWS_WITH(Train(other, dir / "y.h5", true), Catch::Contains("cannot resume"));
+  CHECK_THROWS_WITH(
+      mtac::config::LoadFromText<TrainExpertConfig>(
+          "env: {num_envs: 2}\nppo: {num_steps_per_env: 1, num_mini_batches: 4}", "t.yaml"),
+      Catch::Contains("ppo.num_mini_batches: expected at most"));
+}
