@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/rng.h"
+#include "sim/initial_state.h"
 #include "sim_test_util.h"
 
 namespace mtac::sim {
@@ -75,6 +76,27 @@ TEST_CASE("reset restores the exact initial state and replays identically", "[si
   const auto second = run();
   CHECK(second.first == first.first);
   CHECK(second.second == first.second);
+}
+
+}  // namespace
+}  // namespace mtac::sim
+
+namespace mtac::sim {
+namespace {
+
+TEST_CASE("randomised initial states follow the previous work's ranges", "[sim]") {
+  const auto model = test::AnymalModel();
+  Rng rng = MakeRng(3, "sim-initial-state");
+  for (int k = 0; k < 50; ++k) {
+    const InitialState s = SampleInitialState(*model, Vec3(4, 5, 0.2), rng);
+    CHECK(std::abs(s.p_GB_G.x() - 4) <= 1.0);
+    CHECK(s.p_GB_G.z() == Approx(0.8));
+    CHECK(s.joint_pos_rad[0] == 0.0);  // HAA default 0 stays 0
+    CHECK(s.joint_pos_rad[1] >= 0.2);  // LF_HFE 0.4 x [0.5, 1.5]
+    CHECK(s.joint_pos_rad[1] <= 0.6);
+    CHECK(s.v_GB_G.cwiseAbs().maxCoeff() <= 0.5);
+    CHECK(s.w_GB_G.cwiseAbs().maxCoeff() <= 0.5);
+  }
 }
 
 }  // namespace

@@ -36,3 +36,16 @@ TEST_CASE("bad sim config values give one-line errors", "[sim]") {
 
 }  // namespace
 }  // namespace mtac::sim
+
+namespace mtac::sim {
+namespace {
+
+TEST_CASE("configs/sim/anymal_c.yaml spells out the defaults", "[sim]") {
+  config::LoadRequest request;
+  request.config_path = std::string(MTAC_SOURCE_DIR) + "/configs/sim/anymal_c.yaml";
+  const SimConfig loaded = config::Load<SimConfig>(request);
+  CHECK(config::ToYaml(loaded) == config::ToYaml(SimConfig{}));
+}
+
+}  // namespace
+}  // namespace mtac::sim
