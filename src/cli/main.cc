@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "cli/terrain_command.h"
+#include "cli/tool_commands.h"
 #include "cli/train_expert_command.h"
 #include "core/error.h"
 #include "core/version.h"
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
+  mtac::cli::AddRobotInfoCommand(app);
+  mtac::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,56 @@
+#include "cli/tool_commands.h"
+
+#include <iostream>
+#include <memory>
+
+#include "bench/nn_bench.h"
+#include "bench/sim_bench.h"
+#include "sim/robot_info.h"
+
+namespace mtac::cli {
+
+void AddRobotInfoCommand(CLI::App& app) {
+  auto urdf = std::make_shared<std::filesystem::path>();
+  CLI::App* command = app.add_subcommand(
+      "robot-info",
+      "Print a URDF robot's bodies, joints, DOF order, total mass and standing height");
+  command->add_option("--urdf", *urdf, "Robot description (URDF)")->required();
+  command->callback([urdf] {
+    const int status = sim::RunRobotInfo(*urdf, std::cout);
+    if (status != 0) std::exit(status);
+  });
+}
+
+void AddBenchCommand(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks (results go to reports/benchmarks.md)");
+  bench->require_subcommand(1);
+
+  auto sim_options = std::make_shared<bench::SimBenchOptions>();
+  CLI::App* sim = bench->add_subcommand("sim",
+                                        "Simulator speed: us per physics and control step, 1 "
+                                        "thread and all threads, memory per robot");
+  sim->add_option("--threads", sim_options->threads,
+                  "Threads for the multi-threaded run (0 = all cores)");
+  sim->add_option("--robots", sim_options->num_robots, "Robots per timing run")
+      ->check(CLI::PositiveNumber);
+  sim->add_option("--seconds", sim_options->sim_seconds, "Simulated seconds per timing run")
+      ->check(CLI::PositiveNumber);
+  sim->add_option("--urdf", sim_options->urdf, "Robot description");
+  sim->add_flag("--json", sim_options->json, "Print JSON");
+  sim->callback([sim_options] {
+    if (const int status = bench::RunSimBench(*sim_options); status != 0) std::exit(status);
+  });
+
+  auto nn_options = std::make_shared<bench::NnBenchOptions>();
+  CLI::App* nn = bench->add_subcommand(
+      "nn",
+      "Learner speed: rollout inference and PPO update samples/s, and the machine's GEMM rate");
+  nn->add_option("--threads", nn_options->threads, "Threads for the multi-threaded run")
+      ->check(CLI::Range(1, 256));
+  nn->add_flag("--json", nn_options->json, "Print JSON");
+  nn->callback([nn_options] {
+    if (const int status = bench::RunNnBench(*nn_options); status != 0) std::exit(status);
+  });
+}
+
+}  // namespace mtac::cli
