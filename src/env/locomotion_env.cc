@@ -235,6 +235,24 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
           HeadingYawRate(r.command.heading_rad, std::atan2(forward.y(), forward.x()),
                          config_.commands.heading_gain);
     }
+    // A non-finite state (a simulation failure) ends the episode at once; the reset restores a
+    // valid state. Counted separately so that it cannot hide among falls.
+    bool finite = true;
+    for (double x : d.q) finite &= std::isfinite(x);
+    for (double x : d.u) finite &= std::isfinite(x);
+    if (!finite) {
+      ++stats_.num_sim_failures;
+      out.rewards[i] = 0.0f;
+      out.dones[i] = 1;
+      out.time_outs[i] = 0;
+      ++stats_.num_episodes;
+      ++stats_.num_terminations;
+      ResetRobot(i, /*first=*/false);
+      WriteObservation(i,
+                       std::span<float>(observations_)
+                           .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
+      continue;
+    }
     // Contacts.
     bool terminated = false;
     for (int b : termination_bodies_)

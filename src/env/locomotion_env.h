@@ -31,6 +31,7 @@ struct EnvStatistics {
   long num_episodes = 0;               // episodes ended (terminated or timed out)
   long num_terminations = 0;           // episodes ended by a termination (falls)
   double sum_reward = 0.0;             // step rewards
+  long num_sim_failures = 0;           // robots whose simulated state became non-finite (reset)
   double sum_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy| per robot step
   double sum_yaw_rate_error_rad_per_s = 0.0;
   double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step

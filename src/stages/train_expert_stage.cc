@@ -39,7 +39,8 @@ std::vector<std::string> LogColumns() {
                                       "collection_time_s",
                                       "learning_time_s",
                                       "steps_per_s",
-                                      "wall_time_s"};
+                                      "wall_time_s",
+                                      "sim_failures"};
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     columns.push_back("reward_" + std::string(env::RewardTermName(t)));
   return columns;
@@ -69,7 +70,8 @@ std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistic
                              it.collection_time_s,
                              it.learning_time_s,
                              it.steps_per_s,
-                             wall_time_s};
+                             wall_time_s,
+                             static_cast<double>(s.num_sim_failures)};
   (void)num_envs;
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
@@ -174,12 +176,13 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
       std::printf(
           "%s it %lld/%d | reward/step %.4f | return %.2f | len %.0f | level %.2f | v_err %.3f m/s "
           "| "
-          "falls %.3f | swing %.2f s | kl %.4f lr %.1e std %.3f | %.0f steps/s | %s elapsed, ETA "
+          "falls %.3f | swing %.2f s | sim fail %ld | kl %.4f lr %.1e std %.3f | %.0f steps/s | %s "
+          "elapsed, ETA "
           "%s\n",
           config.name.c_str(), static_cast<long long>(it.iteration), config.train.max_iterations,
           row[1], it.mean_episode_return, it.mean_episode_length, row[4], row[5], row[8], row[9],
-          it.update.mean_kl, it.update.learning_rate, it.mean_action_std, it.steps_per_s,
-          Clock(wall).c_str(),
+          s.num_sim_failures, it.update.mean_kl, it.update.learning_rate, it.mean_action_std,
+          it.steps_per_s, Clock(wall).c_str(),
           Clock(per_iteration * (config.train.max_iterations - runner.iteration())).c_str());
       std::fflush(stdout);
     }

@@ -10,7 +10,7 @@ namespace {
 // Cell index and fraction along one axis, clamped to the grid.
 void Locate(double coord_m, double origin_m, double cell_m, int n, int& i, double& t) {
   const double u = (coord_m - origin_m) / cell_m;
-  if (u <= 0.0) {
+  if (!(u > 0.0)) {  // also NaN: a robot whose state blew up must not read outside the grid
     i = 0;
     t = 0.0;
   } else if (u >= n - 1) {
