@@ -1,9 +1,11 @@
 #include "sim/robot_info.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <string>
 
+#include "core/error.h"
 #include "sim/urdf_loader.h"
 
 namespace mtac::sim {
@@ -75,9 +77,28 @@ void PrintRobotInfo(const RobotModel& model, std::ostream& out) {
 }
 
 int RunRobotInfo(const std::filesystem::path& urdf, std::ostream& out) {
+  const RobotDescription description = LoadUrdf(urdf);
   SimConfig config;
   config.urdf = urdf.string();
-  PrintRobotInfo(BuildRobotModel(LoadUrdf(urdf), config), out);
+  try {
+    PrintRobotInfo(BuildRobotModel(description, config), out);
+    return 0;
+  } catch (const Error& e) {
+    // Not ANYmal's names: URDF joint order, feet = sphere links whose name contains "FOOT".
+    out << "note: the default DOF order and feet do not fit (" << e.what()
+        << "); using the URDF's joint order\n";
+  }
+  config.joint_names.clear();
+  for (const auto& joint : description.joints) config.joint_names.push_back(joint.name);
+  config.default_joint_pos_rad.assign(config.joint_names.size(), 0.0);
+  config.foot_links.clear();
+  for (const auto& shape : description.shapes) {
+    std::string upper = shape.link_name;
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    if (shape.kind == CollisionShape::Kind::kSphere && upper.find("FOOT") != std::string::npos)
+      config.foot_links.push_back(shape.link_name);
+  }
+  PrintRobotInfo(BuildRobotModel(description, config), out);
   return 0;
 }
 

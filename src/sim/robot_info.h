@@ -13,8 +13,9 @@ namespace mtac::sim {
 // order) with the base level, m (positive when the sole is below the base).
 double CalcSoleDepth(const RobotModel& model, const std::vector<double>& joint_pos_rad);
 
-// Loads `urdf` with the default sim config's DOF order and feet and prints the report to `out`.
-// Returns 0; throws mtac::Error for bad input.
+// Loads `urdf` and prints the report to `out`: with the default sim config's DOF order and feet
+// when they fit the URDF, else with the URDF's joint order and the sphere links named "*FOOT*"
+// (and a note saying so). Returns 0; throws mtac::Error for a missing or malformed URDF.
 int RunRobotInfo(const std::filesystem::path& urdf, std::ostream& out);
 void PrintRobotInfo(const RobotModel& model, std::ostream& out);
 

@@ -50,8 +50,9 @@ TEST_CASE("the contact solve and the thread pool allocate nothing", "[sim]") {
   CHECK(F(2) > 0.0);  // the first point pushes
 }
 
-// Simbody's own operators (realize, the residual-force operator) allocate internal temporaries
-// (about 34 per physics step, docs/simulation.md); mtac's part of the step does not.
+// Simbody's operators allocate internal temporaries (measured: realize none, the residual-force
+// operator 10, each multiplyByMInv 6; 34 per physics step with the Delassus refresh every 4th
+// step, docs/simulation.md); mtac's part of the step does not.
 TEST_CASE("stepping a batch allocates only inside Simbody, a fixed amount per step", "[sim]") {
   const auto model = test::AnymalModel();
   const auto field = test::FlatField();

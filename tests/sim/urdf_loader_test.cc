@@ -83,5 +83,14 @@ TEST_CASE("bad robot descriptions give one-line errors naming the file", "[sim]"
   CHECK(BuildRobotModel(two, config).num_feet() == 1);
 }
 
+TEST_CASE("robot-info falls back to the URDF's joint order for other robots", "[sim]") {
+  std::ostringstream info;
+  RunRobotInfo(test::SourcePath("tests/data/sled.urdf"), info);
+  CHECK_THAT(info.str(), Contains("using the URDF's joint order"));
+  CHECK_THAT(info.str(), Contains("total mass 10.400 kg"));
+  CHECK_THAT(info.str(), Contains("FL_FOOT"));
+  CHECK_THROWS_WITH(RunRobotInfo("/nonexistent.urdf", info), Contains("cannot open URDF file"));
+}
+
 }  // namespace
 }  // namespace mtac::sim
