@@ -51,6 +51,7 @@ struct TimingResult {
   double us_per_control_step = 0.0;
   double sim_s_per_wall_s = 0.0;  // all robots
   double speedup = 1.0;
+  int num_diverged = 0;  // robots with a non-finite state or a base speed above 10 m/s at the end
 };
 
 void PlaceRobots(sim::RobotBatch& batch, const terrain::Heightfield& field) {
@@ -97,6 +98,12 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
   r.us_per_physics_step = r.us_per_control_step / model->config.decimation;
   r.sim_s_per_wall_s = robot_control_steps * control_dt / wall;
+  for (int i = 0; i < batch.num_robots(); ++i) {
+    const sim::RobotData& d = batch.data(i);
+    bool finite = true;
+    for (double v : d.q) finite &= std::isfinite(v);
+    if (!finite || !(sim::v_GB_G(d).norm() < 10.0)) ++r.num_diverged;
+  }
   return r;
 }
 
@@ -216,9 +223,10 @@ int RunSimBench(const SimBenchOptions& options) {
       const auto& t = timings[k];
       std::printf(
           "%s{\"terrain\": \"%s\", \"threads\": %d, \"us_per_physics_step\": %.2f, "
-          "\"us_per_control_step\": %.1f, \"sim_s_per_wall_s\": %.1f, \"speedup\": %.2f}",
+          "\"us_per_control_step\": %.1f, \"sim_s_per_wall_s\": %.1f, \"speedup\": %.2f, "
+          "\"diverged\": %d}",
           k ? ", " : "", t.terrain.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
-          t.sim_s_per_wall_s, t.speedup);
+          t.sim_s_per_wall_s, t.speedup, t.num_diverged);
     }
     std::printf("], \"kb_per_robot\": %.1f, \"accuracy\": [", kb_per_robot);
     for (size_t k = 0; k < accuracy.size(); ++k)
@@ -234,11 +242,12 @@ int RunSimBench(const SimBenchOptions& options) {
   std::printf(
       "sim bench: ANYmal C, %d robots, dt %.1f ms, decimation %d, %.1f s simulated per run\n",
       options.num_robots, 1e3 * config.dt_s, config.decimation, options.sim_seconds);
-  std::printf("%-7s %7s %16s %19s %14s %8s\n", "terrain", "threads", "us/physics step",
-              "us/20 ms ctrl step", "sim s/wall s", "speedup");
+  std::printf("%-7s %7s %16s %19s %14s %8s %9s\n", "terrain", "threads", "us/physics step",
+              "us/20 ms ctrl step", "sim s/wall s", "speedup", "diverged");
   for (const auto& t : timings)
-    std::printf("%-7s %7d %16.2f %19.1f %14.1f %8.2f\n", t.terrain.c_str(), t.threads,
-                t.us_per_physics_step, t.us_per_control_step, t.sim_s_per_wall_s, t.speedup);
+    std::printf("%-7s %7d %16.2f %19.1f %14.1f %8.2f %9d\n", t.terrain.c_str(), t.threads,
+                t.us_per_physics_step, t.us_per_control_step, t.sim_s_per_wall_s, t.speedup,
+                t.num_diverged);
   std::printf("(us per step: per robot on one core = wall time x threads / robot steps)\n");
   std::printf("peak resident memory per robot (1024 robots): %.1f kB\n", kb_per_robot);
   std::printf(
