@@ -20,3 +20,6 @@ mtac_warnings(mtac_sim)
 # types), so the files that include them are C++17 and see only C++17 headers of mtac.
 set_source_files_properties(simbody_instance.cc physics_step.cc robot_batch.cc
                             PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when inlining
+# Eigen's matrix-product packing (avx512fintrin.h, _mm512_extractf64x4_pd).
+target_compile_options(mtac_sim PRIVATE -Wno-maybe-uninitialized)
