@@ -1,5 +1,6 @@
 #include "bench/nn_bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -48,10 +49,13 @@ struct NetResult {
   bool bit_identical_to_one_thread = true;
 };
 
-rl::PpoConfig NetConfig(const std::vector<int>& hidden) {
-  rl::PpoConfig config;  // the previous work's defaults: 24 steps, 5 epochs, 4 minibatches
+// The previous work's defaults (24 steps, 5 epochs, 4 minibatches) for the given hidden sizes,
+// with enough work shards for `max_threads` threads (the default 2 for up to two).
+rl::PpoConfig NetConfig(const std::vector<int>& hidden, int max_threads) {
+  rl::PpoConfig config;
   config.actor_hidden_dims = hidden;
   config.critic_hidden_dims = hidden;
+  config.num_work_shards = std::max(config.num_work_shards, max_threads);
   return config;
 }
 
@@ -70,8 +74,8 @@ void FillRollout(rl::Ppo& ppo, uint64_t seed) {
 }
 
 NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden, int threads,
-                     std::vector<float>& params_after_update) {
-  const rl::PpoConfig config = NetConfig(hidden);
+                     int max_threads, std::vector<float>& params_after_update) {
+  const rl::PpoConfig config = NetConfig(hidden, max_threads);
   NetResult result;
   result.net = name;
   result.threads = threads;
@@ -161,9 +165,9 @@ int RunNnBench(const NnBenchOptions& options) {
                                                                       {"small", {128, 64, 32}}};
   for (const auto& [name, hidden] : nets) {
     std::vector<float> one_thread_params, params;
-    results.push_back(MeasureNet(name, hidden, 1, one_thread_params));
+    results.push_back(MeasureNet(name, hidden, 1, options.threads, one_thread_params));
     if (options.threads > 1) {
-      NetResult r = MeasureNet(name, hidden, options.threads, params);
+      NetResult r = MeasureNet(name, hidden, options.threads, options.threads, params);
       r.bit_identical_to_one_thread =
           params.size() == one_thread_params.size() &&
           std::memcmp(params.data(), one_thread_params.data(), params.size() * sizeof(float)) == 0;

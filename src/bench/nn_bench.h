@@ -10,6 +10,8 @@
 //   - the machine's own Eigen float matrix-product rate on the same products, measured in the same
 //     run with the same thread count, and the update's fraction of it;
 //   - whether the N-thread update gave bit-identical parameters to the 1-thread one.
+// Both runs use num_work_shards = max(2, N) (the default 2 up to two threads), so that N threads
+// have work.
 // Prints a table, or one JSON object with --json. Takes about half a minute.
 
 namespace mtac::bench {
