@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/play_command.h"
 #include "cli/terrain_command.h"
 #include "cli/tool_commands.h"
 #include "cli/train_expert_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
+  mtac::cli::AddPlayCommand(app);
   mtac::cli::AddRobotInfoCommand(app);
   mtac::cli::AddBenchCommand(app);
   try {

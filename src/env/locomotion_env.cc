@@ -11,6 +11,8 @@
 namespace mtac::env {
 namespace {
 
+constexpr double kMaxPlausibleSpeed = 1000.0;
+
 bool NameMatches(const std::string& name, const std::vector<std::string>& patterns) {
   for (const auto& p : patterns)
     if (name.find(p) != std::string::npos) return true;
@@ -237,9 +239,11 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     }
     // A non-finite state (a simulation failure) ends the episode at once; the reset restores a
     // valid state. Counted separately so that it cannot hide among falls.
+    // Any speed above kMaxPlausibleSpeed (m/s or rad/s; the joint limit is 20 rad/s) is a
+    // simulation failure too, caught before it overflows.
     bool finite = true;
     for (double x : d.q) finite &= std::isfinite(x);
-    for (double x : d.u) finite &= std::isfinite(x);
+    for (double x : d.u) finite &= std::isfinite(x) && std::abs(x) < kMaxPlausibleSpeed;
     if (!finite) {
       ++stats_.num_sim_failures;
       out.rewards[i] = 0.0f;
@@ -294,7 +298,8 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     in.last_action = r.last_action;
     in.terminated = terminated;
     ComputeRewardTerms(config_.rewards, in, dt_s_, terms);
-    out.rewards[i] = static_cast<float>(CombineRewards(config_.rewards, terms, dt_s_, weighted));
+    const double reward = CombineRewards(config_.rewards, terms, dt_s_, weighted);
+    out.rewards[i] = std::isfinite(reward) ? static_cast<float>(reward) : 0.0f;
     for (int t = 0; t < kNumRewardTerms; ++t) r.episode_terms[t] += weighted[t];
     stats_.sum_reward += out.rewards[i];
     // Statistics.

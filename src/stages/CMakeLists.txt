@@ -1,6 +1,9 @@
 add_library(mtac_stages STATIC
+  gnuplot.cc
+  play_stage.cc
   policy_file.cc
   policy_inference.cc
+  rollout_recorder.cc
   terrain_stage.cc
   train_expert_config.cc
   train_expert_stage.cc

@@ -1,0 +1,44 @@
+#include "cli/play_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "stages/play_stage.h"
+
+namespace mtac::cli {
+
+void AddPlayCommand(CLI::App& app) {
+  auto o = std::make_shared<stages::PlayOptions>();
+  auto gait = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "play",
+      "Run a trained policy with a fixed command; write rollouts (HDF5) and a gait diagram (PNG)");
+  command->add_option("--policy", o->policy, "Policy file (artifacts/policies/NAME.h5)")
+      ->required();
+  command->add_option("--terrain", o->terrain, "Terrain file, or 'plane'");
+  command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)")->expected(3);
+  command->add_option("--duration", o->duration_s, "Seconds per episode")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--episodes", o->num_episodes, "Episodes, run in parallel")
+      ->check(CLI::Range(1, 4096));
+  command->add_option("--seed", o->seed, "Seed of the episodes");
+  command->add_option("--course", o->course, "Start at this course of the terrain file");
+  command->add_option("--out", o->out, "Rollout file (.h5)")->required();
+  command->add_option("--gait-plot", *gait, "Gait diagram PNG of episode 0");
+  command->add_option("--threads", o->num_threads, "Worker threads")->check(CLI::Range(1, 256));
+  command->callback([o, gait] {
+    if (!gait->empty()) o->gait_plot = *gait;
+    const auto s = stages::RunPlay(*o);
+    std::printf(
+        "play: %d episodes of %.1f s at command (%.2f, %.2f, %.2f): %d falls; mean |v_x error| "
+        "%.3f m/s, "
+        "mean |v_xy error| %.3f m/s, mean |yaw rate error| %.3f rad/s; mean swing %.3f s, %.2f "
+        "touch-downs "
+        "per foot per s; mean distance %.2f m; wrote %s\n",
+        s.num_episodes, o->duration_s, o->command[0], o->command[1], o->command[2], s.num_falls,
+        s.mean_abs_vx_error_mps, s.mean_lin_vel_error_mps, s.mean_abs_yaw_rate_error_rad_per_s,
+        s.mean_swing_time_s, s.touchdowns_per_foot_per_s, s.mean_distance_m, o->out.c_str());
+  });
+}
+
+}  // namespace mtac::cli

@@ -1,0 +1,176 @@
+#include "stages/play_stage.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/provenance.h"
+#include "env/evaluation_config.h"
+#include "env/locomotion_env.h"
+#include "sim/robot_model.h"
+#include "stages/gnuplot.h"
+#include "stages/policy_file.h"
+#include "stages/policy_inference.h"
+#include "stages/rollout_recorder.h"
+#include "terrain/terrain_file.h"
+
+namespace mtac::stages {
+namespace {
+
+// Gait diagram of robot 0: one bar per foot for each stance interval of the last `window_s`.
+void WriteGaitDiagram(const RolloutRecorder& rec, int num_feet,
+                      const std::vector<std::string>& foot_names, double dt_s, double window_s,
+                      const std::string& title, const std::filesystem::path& png) {
+  const int steps = rec.num_steps();
+  const int first = std::max(0, steps - static_cast<int>(window_s / dt_s));
+  std::ostringstream data;
+  data << "$stance << EOD\n";
+  for (int f = 0; f < num_feet; ++f) {
+    int start = -1;
+    for (int t = first; t <= steps; ++t) {
+      const bool c = t < steps && rec.contact(t, 0, f);
+      if (c && start < 0) start = t;
+      if (!c && start >= 0) {
+        data << start * dt_s << " " << f << " " << (t - start) * dt_s << "\n";
+        start = -1;
+      }
+    }
+  }
+  data << "EOD\n";
+  std::ostringstream s;
+  s << data.str() << "set title '" << title << "'\nset xlabel 'time (s)'\nset ylabel 'foot'\n"
+    << "set yrange [-0.6:" << num_feet - 0.4 << "]\nset ytics (";
+  for (int f = 0; f < num_feet; ++f) s << (f ? ", " : "") << "'" << foot_names[f] << "' " << f;
+  s << ")\nset xrange [" << first * dt_s << ":" << steps * dt_s << "]\nset grid xtics\nunset key\n"
+    << "plot $stance using 1:2:3:(0) with vectors nohead lw 14 lc rgb '#2b6cb0'\n";
+  RenderPng(s.str(), png, 1000, 320);
+}
+
+}  // namespace
+
+PlaySummary RunPlay(const PlayOptions& o) {
+  const LoadedPolicy policy = LoadPolicy(o.policy);
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(policy.config.sim));
+  std::shared_ptr<const terrain::TerrainMap> terrain;
+  if (o.terrain != "plane")
+    terrain = std::make_shared<const terrain::TerrainMap>(terrain::ReadTerrainFile(o.terrain));
+  if (o.course >= 0 && (!terrain || o.course >= static_cast<int>(terrain->courses.size())))
+    throw Error("play: --course " + std::to_string(o.course) + ": the terrain has no such course");
+  const env::EnvConfig env_config =
+      env::EvaluationEnvConfig(policy.config.env, o.num_episodes, o.duration_s, o.terrain);
+  env::LocomotionEnv environment(env_config, model, terrain, o.seed, o.num_threads);
+  if (environment.observation_size() != policy.observation_size ||
+      environment.action_size() != policy.action_size)
+    throw Error(o.policy.string() +
+                ": the policy's observation/action sizes do not match its environment");
+  const env::Command command{o.command[0], o.command[1], o.command[2], 0.0};
+  for (int i = 0; i < o.num_episodes; ++i) {
+    environment.SetFixedCommand(i, command);
+    if (o.course >= 0) {
+      const auto& c = terrain->courses[o.course];
+      environment.SetStartPose(i, Eigen::Vector3d(c.start_m[0], c.start_m[1], c.start_m[2]), 0.0);
+    }
+  }
+  environment.Reset();
+
+  const int n = o.num_episodes;
+  const int steps = static_cast<int>(std::lround(o.duration_s / environment.dt_s()));
+  const int num_feet = model->num_feet();
+  PolicyInference inference(*policy.model, n);
+  std::vector<float> obs(static_cast<size_t>(n) * environment.observation_size()),
+      actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
+  std::vector<uint8_t> dones(n), time_outs(n), alive(n, 1);
+  RolloutRecorder recorder(n, model->num_dofs(), num_feet, steps);
+  std::vector<Eigen::Vector3d> start(n);
+  for (int i = 0; i < n; ++i) start[i] = sim::p_GB_G(environment.batch().data(i));
+  std::vector<Eigen::Vector3d> last_alive_position = start;
+  double sum_vx = 0, sum_v = 0, sum_w = 0;
+  long count = 0;
+  environment.GetObservations(obs);
+  for (int t = 0; t < steps; ++t) {
+    inference.Act(obs.data(), n, actions.data());
+    environment.Step(actions, {obs, rewards, dones, time_outs});
+    for (int i = 0; i < n; ++i) {
+      if (!alive[i]) continue;
+      if (dones[i]) {
+        alive[i] = 0;
+        continue;
+      }
+      const sim::RobotData& d = environment.batch().data(i);
+      const Eigen::Matrix3d R = sim::q_GB(d).normalized().toRotationMatrix();
+      const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d), w = R.transpose() * sim::w_GB_G(d);
+      sum_vx += std::abs(v.x() - command.lin_vel_x_mps);
+      sum_v += std::hypot(v.x() - command.lin_vel_x_mps, v.y() - command.lin_vel_y_mps);
+      sum_w += std::abs(w.z() - command.ang_vel_yaw_rad_per_s);
+      ++count;
+      last_alive_position[i] = sim::p_GB_G(d);
+    }
+    recorder.Record(environment, alive);
+  }
+
+  PlaySummary s;
+  s.num_episodes = n;
+  for (int i = 0; i < n; ++i) s.num_falls += !alive[i];
+  if (count > 0) {
+    s.mean_abs_vx_error_mps = sum_vx / count;
+    s.mean_lin_vel_error_mps = sum_v / count;
+    s.mean_abs_yaw_rate_error_rad_per_s = sum_w / count;
+  }
+  // Swing times: lift-off to touch-down of each foot of the robots that did not fall.
+  double swing_sum = 0.0;
+  long swings = 0, touchdowns = 0, robot_feet = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!alive[i]) continue;
+    for (int f = 0; f < num_feet; ++f, ++robot_feet) {
+      int lift = -1;
+      for (int t = 1; t < steps; ++t) {
+        const bool before = recorder.contact(t - 1, i, f), now = recorder.contact(t, i, f);
+        if (before && !now) lift = t;
+        if (!before && now) {
+          ++touchdowns;
+          if (lift >= 0) {
+            swing_sum += (t - lift) * environment.dt_s();
+            ++swings;
+          }
+        }
+      }
+    }
+  }
+  s.mean_swing_time_s = swings ? swing_sum / swings : 0.0;
+  s.touchdowns_per_foot_per_s =
+      robot_feet ? touchdowns / (robot_feet * steps * environment.dt_s()) : 0.0;
+  for (int i = 0; i < n; ++i)
+    s.mean_distance_m += std::hypot(last_alive_position[i].x() - start[i].x(),
+                                    last_alive_position[i].y() - start[i].y()) /
+                         n;
+
+  h5::Writer w(o.out);
+  std::vector<std::filesystem::path> inputs = {o.policy};
+  if (terrain) inputs.push_back(o.terrain);
+  WriteProvenance(w, {"mtac.rollout", 1, "play", 1, "", o.seed, inputs});
+  w.SetAttribute("/", "command", std::vector<double>(o.command.begin(), o.command.end()));
+  w.SetAttribute("/", "duration_s", o.duration_s);
+  w.SetAttribute("/", "joint_names", model->config.joint_names);
+  w.SetAttribute("/", "foot_names", model->config.foot_links);
+  recorder.Write(w, "/rollout", environment.dt_s());
+  std::vector<uint8_t> fell(n);
+  for (int i = 0; i < n; ++i) fell[i] = !alive[i];
+  w.WriteArray("/summary/fell", fell);
+  w.WriteScalar("/summary/mean_abs_vx_error_mps", s.mean_abs_vx_error_mps);
+  w.WriteScalar("/summary/mean_lin_vel_error_mps", s.mean_lin_vel_error_mps);
+  w.WriteScalar("/summary/mean_swing_time_s", s.mean_swing_time_s);
+  w.WriteScalar("/summary/touchdowns_per_foot_per_s", s.touchdowns_per_foot_per_s);
+  w.Commit();
+  if (o.gait_plot) {
+    std::ostringstream title;
+    title << "gait of " << policy.config.name << " at v_x = " << o.command[0]
+          << " m/s (episode 0), mean swing " << std::round(s.mean_swing_time_s * 1000) / 1000
+          << " s";
+    WriteGaitDiagram(recorder, num_feet, model->config.foot_links, environment.dt_s(), 4.0,
+                     title.str(), *o.gait_plot);
+  }
+  return s;
+}
+
+}  // namespace mtac::stages

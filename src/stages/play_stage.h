@@ -1,0 +1,39 @@
+#pragma once
+// `mtac play`: runs a trained policy with a fixed command for a number of episodes (robots in
+// parallel, no noise or pushes), writes their rollouts (schema "mtac.rollout") and a gait diagram,
+// and measures tracking, falls and swing times.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace mtac::stages {
+
+struct PlayOptions {
+  std::filesystem::path policy;
+  std::string terrain = "plane";                    // a terrain file, or "plane"
+  std::array<double, 3> command = {1.0, 0.0, 0.0};  // v_x (m/s), v_y (m/s), yaw rate (rad/s)
+  double duration_s = 10.0;
+  int num_episodes = 20;
+  uint64_t seed = 1;
+  int course = -1;            // start at this course of the terrain file (-1: tile origins)
+  std::filesystem::path out;  // rollout file
+  std::optional<std::filesystem::path> gait_plot;  // PNG gait diagram of episode 0
+  int num_threads = 2;
+};
+
+struct PlaySummary {
+  int num_episodes = 0;
+  int num_falls = 0;
+  double mean_abs_vx_error_mps = 0.0;   // over all steps of the episodes that did not fall
+  double mean_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy|, same steps
+  double mean_abs_yaw_rate_error_rad_per_s = 0.0;
+  double mean_swing_time_s = 0.0;  // air time per step (touch-down to touch-down of a foot)
+  double touchdowns_per_foot_per_s = 0.0;
+  double mean_distance_m = 0.0;  // planar distance from the start
+};
+
+PlaySummary RunPlay(const PlayOptions& options);
+
+}  // namespace mtac::stages
