@@ -20,8 +20,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
   F.setZero(3 * m);
   enum class Mode { kOff, kStick, kSlip };
   std::array<Mode, kMaxContactPoints> mode{};
-  std::array<double, kMaxContactPoints> slope{};   // stick friction slope D_i = mu F_n / v_eps
-  std::array<Vec3, kMaxContactPoints> slip_dir{};  // unit direction of a slipping point's F_t
+  std::array<double, kMaxContactPoints> slope{};  // stick friction slope D_i = mu F_n / v_eps
   for (int i = 0; i < m; ++i) {
     mode[i] = Mode::kStick;
     const double fn = k * p.penetration_m[i] - c * p.normal_G[i].dot(p.v_free.segment<3>(3 * i));
@@ -33,8 +32,10 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
   const int max_rounds = contact.friction_passes + 2 * m;
   for (int round = 0; round < max_rounds; ++round) {
     // 1. Assemble: normal rows n n^T (F_i + dt c (A F)_i) = n (k pen - c n.v_free); stick rows
-    //    P_t (F_i + dt D (A F)_i) = -P_t D v_free; slip rows P_t F_i - mu t (n.F_i) = 0 with t
-    //    the unit direction of the friction force.
+    //    P_t (F_i + dt D (A F)_i) = -P_t D v_free, with D = mu F_n / v_eps when sticking and the
+    //    secant slope D = mu F_n / |v_t| when slipping (first 0, then from the new slip speed), so
+    //    friction always opposes the end-of-step slip and never adds energy. (A slip force of fixed
+    //    direction and magnitude made thrashing legs diverge at 5 ms.)
     for (int i = 0; i < m; ++i) {
       const Vec3& n = p.normal_G[i];
       const Mat3 Pn = n * n.transpose(), Pt = Mat3::Identity() - Pn;
@@ -46,22 +47,17 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
         rhs.segment<3>(3 * i).setZero();
         continue;
       }
-      const Mat3 C = mode[i] == Mode::kStick ? Mat3(c * Pn + slope[i] * Pt) : Mat3(c * Pn);
+      const Mat3 C = c * Pn + slope[i] * Pt;  // stick: mu F_n / v_eps; slip: mu F_n / |v_t|
       rows.noalias() = dt_s * C * p.A.middleRows<3>(3 * i);
       rhs.segment<3>(3 * i) = k * p.penetration_m[i] * n - C * v;
-      if (mode[i] == Mode::kStick) {
-        rows.block<3, 3>(0, 3 * i) += Mat3::Identity();
-      } else {
-        rows.block<3, 3>(0, 3 * i) += Pn + Pt - friction * slip_dir[i] * n.transpose();
-      }
+      rows.block<3, 3>(0, 3 * i) += Mat3::Identity();
     }
     // 2. Solve and compute the implied end-of-step velocities.
     lu.compute(system);
     F = lu.solve(rhs);
     v_new.noalias() = p.v_free + dt_s * p.A * F;
-    // 3. Update modes: pulling points leave (most negative first), sticking points whose force
-    //    exceeds the friction cone slip along their force, slipping points that would reverse
-    //    stick again; stick slopes follow the new normal forces.
+    // 3. Update: pulling points leave (most negative first), sticking points whose force exceeds
+    //    the friction cone slip, slopes follow the new normal forces and slip speeds.
     bool changed = false;
     int worst = -1;
     double worst_fn = 0.0;
@@ -73,19 +69,17 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
       if (fn < worst_fn) worst = i, worst_fn = fn;
       const Vec3 ft = Tangential(f, n), vt = Tangential(v_new.segment<3>(3 * i), n);
       if (mode[i] == Mode::kStick && ft.norm() > friction * std::max(fn, 0.0) * (1.0 + 1e-9)) {
-        mode[i] = Mode::kSlip;
-        slip_dir[i] = ft.norm() > 0.0 ? Vec3(ft / ft.norm()) : Vec3::Zero();
+        mode[i] = Mode::kSlip;  // outside the cone: solve frictionless once for the slip speed
+        slope[i] = 0.0;
         changed = true;
-      } else if (mode[i] == Mode::kSlip && vt.dot(slip_dir[i]) > 0.0) {
-        mode[i] = Mode::kStick;  // the friction force would drive the slip: it sticks
-        changed = true;
-      } else if (mode[i] == Mode::kSlip && vt.norm() > v_eps) {
-        slip_dir[i] = -vt / vt.norm();  // refine the direction from the slip velocity
+        continue;
       }
-      const double new_slope = friction * std::max(0.0, fn) / v_eps;
-      if (mode[i] == Mode::kStick && std::abs(new_slope - slope[i]) > 1e-6 * (slope[i] + 1.0)) {
-        slope[i] = new_slope;
-        changed |= round < contact.friction_passes;
+      const double target = mode[i] == Mode::kStick
+                                ? friction * std::max(0.0, fn) / v_eps
+                                : friction * std::max(0.0, fn) / std::max(vt.norm(), v_eps);
+      if (std::abs(target - slope[i]) > 1e-3 * (slope[i] + 1.0)) {
+        slope[i] = target;
+        changed |= mode[i] == Mode::kSlip || round < contact.friction_passes;
       }
     }
     if (worst >= 0) {

@@ -6,11 +6,12 @@
 // frame) that satisfy, with the end-of-step velocity v = v_free + dt A F (A = J M^-1 J^T):
 //   F_i = k pen_i n_i - C_i v_i,   C_i = c n_i n_i^T + D_i (I - n_i n_i^T),
 // i.e. (I + dt C A) F = K pen - C v_free: spring explicit, damping and friction implicit. Friction
-// is regularised Coulomb, F_t = -mu F_n v_t / max(|v_t|, v_eps): a sticking point has the slope
-// D_i = mu F_n,i / v_eps (creep below v_eps), a slipping point F_t = -mu F_n t_i, with t_i from
-// its force or slip velocity (a linear row). Modes are updated from the solution and the system
-// re-solved: pulling points (F_n < 0) leave, sticking points outside the cone slip, slipping
-// points that would reverse stick; finally |F_t| <= mu F_n is enforced.
+// is regularised Coulomb, F_t = -mu F_n v_t / max(|v_t|, v_eps), solved as a slope D_i on the
+// end-of-step slip velocity: sticking points D_i = mu F_n,i / v_eps (creep below v_eps), slipping
+// points the secant D_i = mu F_n,i / |v_t,i| refreshed from the new slip speed, so friction always
+// opposes the slip and adds no energy. After each solve, points that pull (F_n < 0) leave, sticking
+// points outside the cone slip, slopes are refreshed, and the system is solved again; finally
+// |F_t| <= mu F_n is enforced.
 
 #include "sim/robot_data.h"
 #include "sim/sim_params.h"

@@ -166,7 +166,13 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field, Si
   if (implicit) {
     // Position of each touching point in the cached set (-1: absent -> refresh).
     std::array<int, kMaxContactPoints> slot{};
-    bool complete = data.delassus_age < model.config.contact.delassus_refresh_steps;
+    const ContactConfig& cc = model.config.contact;
+    bool complete = data.delassus_age < cc.delassus_refresh_steps;
+    // Fast motion makes the cached operator stale sooner: bound the rotation since the refresh.
+    double rate = w_GB_G(data).norm();
+    for (int j = 0; j < model.num_joints; ++j)
+      rate = std::max(rate, std::abs(data.u[RobotModel::kUBase + j]));
+    complete &= rate * data.delassus_age * model.config.dt_s <= cc.delassus_max_rotation_rad;
     for (int i = 0; i < m; ++i) complete &= data.was_touching[s.touching[i]] != 0;  // new contact
     for (int i = 0; i < m && complete; ++i) {
       slot[i] = -1;

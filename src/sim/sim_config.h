@@ -15,6 +15,7 @@ void ContactConfig::Visit(V& v) {
   v("solver", solver, config::Check::OneOf({"implicit", "explicit"}));
   v("friction_passes", friction_passes, config::Check::Range(1, 20));
   v("delassus_refresh_steps", delassus_refresh_steps, config::Check::Range(1, 1000));
+  v("delassus_max_rotation_rad", delassus_max_rotation_rad, config::Check::Positive());
   v("capsule_sample_spacing_m", capsule_sample_spacing_m, config::Check::Positive());
 }
 

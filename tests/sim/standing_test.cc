@@ -1,6 +1,7 @@
 // Standing, dropping and stair-edge support of ANYmal C under PD at the default pose.
 #include <catch2/catch.hpp>
 
+#include "core/rng.h"
 #include "sim_test_util.h"
 
 namespace mtac::sim {
@@ -71,6 +72,38 @@ TEST_CASE("on a stair edge a foot is carried by the upper step", "[sim]") {
   }
   CHECK(test::SumFootFz(d) ==
         Approx(model->description.TotalMass() * model->config.gravity_mps2).epsilon(0.01));
+}
+
+}  // namespace
+}  // namespace mtac::sim
+
+namespace mtac::sim {
+namespace {
+
+TEST_CASE("violent random PD targets on bumpy ground stay finite at 5 ms", "[sim]") {
+  const auto model = test::AnymalModel();
+  Rng terrain_rng = MakeRng(5, "sim-test-bumps");
+  auto field =
+      test::MakeField(81, 81, 0.1, [&](double, double) { return terrain_rng.Uniform(0, 0.05); });
+  RobotBatch batch(model, &field, 8, 1);
+  for (int i = 0; i < 8; ++i) {
+    InitialState s;
+    s.p_GB_G = Vec3(-3.0 + i, 0.0, 0.65);
+    batch.SetInitialState(i, s);
+  }
+  std::vector<double> action(12);
+  for (int k = 0; k < 100; ++k) {  // 2 s; targets up to +-1.5 rad off the default pose
+    for (int i = 0; i < 8; ++i) {
+      Rng rng = MakeRng(11, "sim-test-violent", k * 8 + i);
+      for (double& a : action) a = rng.Uniform(-3, 3);
+      batch.SetAction(i, action.data());
+    }
+    batch.Step();
+  }
+  for (int i = 0; i < 8; ++i) {
+    for (double v : batch.data(i).q) REQUIRE(std::isfinite(v));
+    CHECK(v_GB_G(batch.data(i)).norm() < 10.0);
+  }
 }
 
 }  // namespace
