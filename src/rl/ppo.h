@@ -64,8 +64,8 @@ class Ppo {
   // The summed gradient of the last ComputeMinibatchGradient, flat parameter layout.
   const float* gradient() const { return gradient_.data(); }
 
-  // Deterministic actions (the policy mean) for `count` rows of observations, for inference;
-  // uses shard 0's workspace, so count <= workspace rows is processed in chunks.
+  // Deterministic actions (the policy mean), actions (count x action_size), for observations
+  // (count x observation_size); the rows are split over the shards like a rollout step.
   void ComputeActionMeans(const float* observations, int count, float* actions);
 
   const PpoConfig& config() const { return config_; }
