@@ -21,5 +21,5 @@ contact:
   solver: implicit
   friction_passes: 3
   delassus_refresh_steps: 4
-  delassus_max_rotation_rad: 0.02
+  delassus_max_rotation_rad: 0.1
   capsule_sample_spacing_m: 0.1

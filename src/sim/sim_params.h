@@ -22,7 +22,7 @@ struct ContactConfig {
   int friction_passes = 3;         // re-solves that refresh stick slopes from F_n
   int delassus_refresh_steps = 4;  // rebuild A = J M^-1 J^T every this many physics steps
   // ... and sooner once a joint or the base may have turned this far since (rate x age x dt).
-  double delassus_max_rotation_rad = 0.02;
+  double delassus_max_rotation_rad = 0.1;
   double capsule_sample_spacing_m = 0.1;  // capsules are sampled as spheres at most this far apart
   template <class V>
   void Visit(V& v);  // field list, defined in sim_config.h
