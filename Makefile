@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 MTAC := $(BUILD_DIR)/mtac
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test all-experiments terrain clean format
+.PHONY: all deps configure build test all-experiments terrain experts flat clean format
 
 all: build
 
@@ -39,8 +39,32 @@ terrain: build
 artifacts/terrain/%.h5: configs/terrain/%.yaml $(MTAC)
 	$(MTAC) terrain --config $< --out $@ --picture reports/terrain/$*.png
 
+# Stage 2: train-expert. Each expert trains on its own curriculum; the generalist on the mixed
+# one. Independent of each other, so `make -j2 experts` trains two at once (one thread each).
+PROFILE ?= quick
+EXPERTS := bumpy stairs steps generalist
+POLICY_DIR := artifacts/policies
+ifeq ($(PROFILE),quick)
+POLICY_SUFFIX :=
+else
+POLICY_SUFFIX := _$(PROFILE)
+endif
+POLICY_FILES := $(patsubst %,$(POLICY_DIR)/%$(POLICY_SUFFIX).h5,$(EXPERTS))
+TRAIN_THREADS ?= $(if $(filter -j%,$(MAKEFLAGS)),1,$(JOBS))
+
+experts: terrain
+	@$(MAKE) --no-print-directory $(POLICY_FILES)
+
+$(POLICY_DIR)/%$(POLICY_SUFFIX).h5: configs/experts/%.yaml configs/profiles/$(PROFILE).yaml | artifacts/terrain/%.h5
+	$(MTAC) train-expert --config $< --profile $(PROFILE) --out $@ --threads $(TRAIN_THREADS)
+
+# The flat-ground walking milestone (not part of the paper's tables).
+flat: build
+	$(MTAC) train-expert --config configs/experts/flat.yaml --profile $(PROFILE) --out $(POLICY_DIR)/flat$(POLICY_SUFFIX).h5
+
 all-experiments: build
 	@$(MAKE) --no-print-directory terrain
+	@$(MAKE) --no-print-directory experts
 
 format:
 	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc' 'tests/*.h')

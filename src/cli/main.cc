@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
   mtac::cli::AddPlayCommand(app);
+  mtac::cli::AddPlotTrainingCommand(app);
   mtac::cli::AddRobotInfoCommand(app);
   mtac::cli::AddBenchCommand(app);
   try {

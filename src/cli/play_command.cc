@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "stages/play_stage.h"
+#include "stages/training_plots.h"
 
 namespace mtac::cli {
 
@@ -16,7 +17,7 @@ void AddPlayCommand(CLI::App& app) {
   command->add_option("--policy", o->policy, "Policy file (artifacts/policies/NAME.h5)")
       ->required();
   command->add_option("--terrain", o->terrain, "Terrain file, or 'plane'");
-  command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)")->expected(3);
+  command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)");
   command->add_option("--duration", o->duration_s, "Seconds per episode")
       ->check(CLI::PositiveNumber);
   command->add_option("--episodes", o->num_episodes, "Episodes, run in parallel")
@@ -38,6 +39,19 @@ void AddPlayCommand(CLI::App& app) {
         s.num_episodes, o->duration_s, o->command[0], o->command[1], o->command[2], s.num_falls,
         s.mean_abs_vx_error_mps, s.mean_lin_vel_error_mps, s.mean_abs_yaw_rate_error_rad_per_s,
         s.mean_swing_time_s, s.touchdowns_per_foot_per_s, s.mean_distance_m, o->out.c_str());
+  });
+}
+
+void AddPlotTrainingCommand(CLI::App& app) {
+  auto policies = std::make_shared<std::vector<std::filesystem::path>>();
+  auto out = std::make_shared<std::filesystem::path>();
+  CLI::App* command =
+      app.add_subcommand("plot-training", "Plot the training curves of policy files (PNG)");
+  command->add_option("--policy", *policies, "Policy files (repeatable)")->required();
+  command->add_option("--out", *out, "PNG to write")->required();
+  command->callback([policies, out] {
+    stages::WriteTrainingCurves(*policies, *out);
+    std::printf("plot-training: wrote %s\n", out->c_str());
   });
 }
 

@@ -7,6 +7,7 @@ add_library(mtac_stages STATIC
   terrain_stage.cc
   train_expert_config.cc
   train_expert_stage.cc
-  training_log.cc)
+  training_log.cc
+  training_plots.cc)
 target_link_libraries(mtac_stages PUBLIC mtac_terrain mtac_env mtac_rl)
 mtac_warnings(mtac_stages)

@@ -17,7 +17,7 @@ void RenderPng(const std::string& script, const std::filesystem::path& png, int 
       std::filesystem::temp_directory_path() / ("mtac_plot_" + std::to_string(::getpid()) + ".gp");
   {
     std::ofstream out(script_path);
-    out << "set terminal pngcairo size " << width << "," << height << " font 'Sans,11'\n"
+    out << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'Sans,11'\n"
         << "set output '" << temp_png.string() << "'\n"
         << script << "\nset output\n";
     if (!out) throw Error(png.string() + ": cannot write the gnuplot script");

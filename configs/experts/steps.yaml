@@ -1,0 +1,11 @@
+# Expert "steps": the paper's steps expert: random rectangular blocks (paper Sec. III.C), 10 x 10 curriculum from configs/terrain/steps.yaml
+# with legged_gym's game-inspired promotion and demotion. Blind (48 proprioceptive observations),
+# legged_gym's ANYmal C rough rewards (all defaults), always-positive reward. Budget: the profile.
+name: steps
+seed: 1
+env:
+  terrain:
+    file: artifacts/terrain/steps.h5
+    curriculum: true
+ppo:
+  init_noise_std: 0.3
