@@ -31,7 +31,8 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
       batch_(model_, terrain_ ? &terrain_->heightfield : &plane_, config.num_envs, num_threads),
       seed_(seed),
       num_dofs_(model_->num_dofs()),
-      observation_size_(ProprioceptiveSize(model_->num_dofs())),
+      observation_size_(ProprioceptiveSize(model_->num_dofs()) +
+                        config.observations.num_height_points()),
       dt_s_(model_->config.dt_s * model_->config.decimation) {
   if (terrain_ && terrain_->tiles.empty())
     throw Error(config_.terrain.file + ": terrain has no tiles to place robots on");
@@ -72,6 +73,8 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
                                                config_.domain_rand.added_mass_range_kg[1]));
   }
   observations_.assign(static_cast<size_t>(config_.num_envs) * observation_size_, 0.0f);
+  height_scratch_.assign(config_.observations.num_height_points(), 0.0);
+  stats_.level_counts.assign(num_terrain_levels(), 0);
   Reset();
 }
 
@@ -198,7 +201,23 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   in.joint_pos_minus_default_rad = r.joint_pos_rel;
   in.joint_vel_rad_per_s = r.joint_vel;
   in.last_action = r.action;  // the action just applied becomes the "previous action"
-  WriteProprioceptiveObservation(config_.observations, in, r.rng, row);
+  const int proprio = ProprioceptiveSize(num_dofs_);
+  WriteProprioceptiveObservation(config_.observations, in, r.rng, row.first(proprio));
+  if (config_.observations.measure_heights) {
+    // Grid points rotated by the base yaw only and offset by the base position (facts 1.8);
+    // heights are the bilinear surface (legged_gym takes the lowest of three vertices).
+    const Eigen::Vector3d p = sim::p_GB_G(d);
+    const Eigen::Vector3d forward = R_GB.col(0);
+    const double yaw = std::atan2(forward.y(), forward.x());
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const terrain::Heightfield& field = terrain_ ? terrain_->heightfield : plane_;
+    double* h = height_scratch_.data();
+    for (double x : config_.observations.measured_points_x_m)
+      for (double y : config_.observations.measured_points_y_m)
+        *h++ = terrain::HeightAt(field, p.x() + c * x - s * y, p.y() + s * x + c * y);
+    WriteHeightObservation(config_.observations, p.z(), height_scratch_, r.rng,
+                           row.subspan(proprio));
+  }
 }
 
 void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) {
@@ -313,6 +332,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
           std::abs(d.joint_target_rad[model_->dof_joint[k]] - sim::JointPos(*model_, d, k));
     stats_.sum_joint_target_error_rad += target_error / num_dofs_;
     stats_.sum_terrain_level += r.level;
+    ++stats_.level_counts[r.level];
     // Episode end and reset.
     const bool done = terminated || time_out;
     out.dones[i] = done;
@@ -344,7 +364,10 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
 EnvStatistics LocomotionEnv::TakeStatistics() {
   EnvStatistics s = stats_;
   stats_ = EnvStatistics{};
+  stats_.level_counts.assign(s.level_counts.size(), 0);
   return s;
 }
+
+int LocomotionEnv::num_terrain_levels() const { return terrain_ ? terrain_->num_rows : 1; }
 
 }  // namespace mtac::env

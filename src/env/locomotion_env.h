@@ -36,6 +36,7 @@ struct EnvStatistics {
   double sum_yaw_rate_error_rad_per_s = 0.0;
   double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step
   double sum_terrain_level = 0.0;           // per robot step
+  std::vector<long> level_counts;           // robot steps spent at each terrain level
   long num_first_contacts = 0;              // foot touch-downs
   double sum_swing_time_s = 0.0;            // air time of those swings
   // Per-term reward sums of ended episodes, each divided by episode_length_s (as legged_gym logs).
@@ -68,6 +69,7 @@ class LocomotionEnv final : public VecEnv {
   void SaveState(h5::Writer& writer, const std::string& group) const;
   void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
+  int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }
   double dt_s() const { return dt_s_; }
   int terrain_level(int i) const { return robots_[i].level; }
@@ -117,7 +119,8 @@ class LocomotionEnv final : public VecEnv {
   long global_step_ = 0;
   std::vector<int> termination_bodies_, penalized_bodies_;
   std::vector<Robot> robots_;
-  std::vector<float> observations_;  // (num_envs x observation_size)
+  std::vector<float> observations_;     // (num_envs x observation_size)
+  std::vector<double> height_scratch_;  // (num height points)
   EnvStatistics stats_;
 };
 

@@ -9,6 +9,7 @@
 // Noise is uniform in [-1, 1] * noise_level * level_i * scale_i, added after scaling.
 
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -60,11 +61,26 @@ struct ObservationConfig {
   ObservationScales scales;
   ObservationNoise noise;
   double clip_observations = 100.0;
+  // Perceptive variant: terrain heights on the grid measured_points_x_m x measured_points_y_m in
+  // the base's yaw frame (legged_gym: 17 x 11 = 187 points), appended after the 48 values.
+  bool measure_heights = false;
+  std::vector<double> measured_points_x_m = {-0.8, -0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0,
+                                             0.1,  0.2,  0.3,  0.4,  0.5,  0.6,  0.7,  0.8};
+  std::vector<double> measured_points_y_m = {-0.5, -0.4, -0.3, -0.2, -0.1, 0.0,
+                                             0.1,  0.2,  0.3,  0.4,  0.5};
   template <class V>
   void Visit(V& v) {
     v("scales", scales);
     v("noise", noise);
     v("clip_observations", clip_observations, config::Check::Positive());
+    v("measure_heights", measure_heights);
+    v("measured_points_x_m", measured_points_x_m);
+    v("measured_points_y_m", measured_points_y_m);
+  }
+  int num_height_points() const {
+    return measure_heights
+               ? static_cast<int>(measured_points_x_m.size() * measured_points_y_m.size())
+               : 0;
   }
 };
 

@@ -18,7 +18,7 @@
 namespace mtac::stages {
 namespace {
 
-std::vector<std::string> LogColumns() {
+std::vector<std::string> LogColumns(int num_levels) {
   std::vector<std::string> columns = {"iteration",
                                       "mean_step_reward",
                                       "mean_episode_return",
@@ -43,6 +43,7 @@ std::vector<std::string> LogColumns() {
                                       "sim_failures"};
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     columns.push_back("reward_" + std::string(env::RewardTermName(t)));
+  for (int l = 0; l < num_levels; ++l) columns.push_back("level_fraction_" + std::to_string(l));
   return columns;
 }
 
@@ -75,6 +76,7 @@ std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistic
   (void)num_envs;
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
+  for (long count : s.level_counts) row.push_back(count / steps);
   return row;
 }
 
@@ -127,7 +129,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
 
   env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
   rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
-  TrainingLog log(LogColumns());
+  TrainingLog log(LogColumns(environment.num_terrain_levels()));
   double wall_offset_s = 0.0;
   if (resume_from) {
     rl::ReadLearnerState(*resume_from, runner);
