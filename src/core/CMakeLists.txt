@@ -6,11 +6,13 @@ add_library(mtac_core STATIC
   provenance.cc
   rng.cc
   sha256.cc
+  thread_pool.cc
   ${MTAC_GENERATED_DIR}/version_info.cc)
 add_dependencies(mtac_core mtac_version_info)
 set_source_files_properties(${MTAC_GENERATED_DIR}/version_info.cc PROPERTIES GENERATED TRUE)
 target_include_directories(mtac_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(mtac_core PUBLIC yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})
+find_package(Threads REQUIRED)
+target_link_libraries(mtac_core PUBLIC yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES} Threads::Threads)
 target_include_directories(mtac_core PUBLIC ${HDF5_INCLUDE_DIRS})
 mtac_warnings(mtac_core)
 mtac_ndebug(mtac_core)

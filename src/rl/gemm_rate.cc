@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/rng.h"
-#include "rl/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace mtac::rl {
 

@@ -15,7 +15,7 @@
 #include "rl/ppo_config.h"
 #include "rl/ppo_shard.h"
 #include "rl/rollout_storage.h"
-#include "rl/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace mtac::rl {
 

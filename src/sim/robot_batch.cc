@@ -61,7 +61,7 @@ void RobotBatch::StepPhysics(int num_steps) {
         StepRobot(*model_, *field_, inst, worker.scratch, data_[i]);
     }
   };
-  pool_.Run(job);
+  pool_.ParallelFor(pool_.num_threads(), job);
 }
 
 void RobotBatch::SetInitialState(int robot, const InitialState& state) {

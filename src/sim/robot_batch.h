@@ -16,7 +16,7 @@
 
 #include "sim/robot_data.h"
 #include "sim/robot_model.h"
-#include "sim/thread_pool.h"
+#include "core/thread_pool.h"
 #include "terrain/heightfield.h"
 
 namespace mtac::sim {

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <new>
 
+#include "core/thread_pool.h"
 #include "sim/implicit_contact.h"
-#include "sim/thread_pool.h"
 #include "sim_test_util.h"
 
 namespace {
@@ -39,11 +39,11 @@ TEST_CASE("the contact solve and the thread pool allocate nothing", "[sim]") {
   ThreadPool pool(2);
   std::atomic<int> calls{0};
   auto job = [&](int) { calls.fetch_add(1); };
-  pool.Run(job);
+  pool.ParallelFor(pool.num_threads(), job);
   const long before = g_allocations.load();
   for (int k = 0; k < 10; ++k) {
     SolveImplicitContact(p, contact, 0.8, 0.005, F);
-    pool.Run(job);
+    pool.ParallelFor(pool.num_threads(), job);
   }
   CHECK(g_allocations.load() - before == 0);
   CHECK(calls.load() == 22);

@@ -8,9 +8,10 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
-namespace mtac::rl {
+namespace mtac {
 
 class ThreadPool {
  public:
@@ -27,7 +28,8 @@ class ThreadPool {
   template <class Task>
   void ParallelFor(int num_tasks, Task&& task) {
     Run(
-        num_tasks, [](void* context, int t) { (*static_cast<Task*>(context))(t); },
+        num_tasks,
+        [](void* context, int t) { (*static_cast<std::remove_reference_t<Task>*>(context))(t); },
         const_cast<void*>(static_cast<const void*>(&task)));
   }
 
@@ -50,4 +52,4 @@ class ThreadPool {
   std::exception_ptr error_;
 };
 
-}  // namespace mtac::rl
+}  // namespace mtac

@@ -1,8 +1,8 @@
-#include "rl/thread_pool.h"
+#include "core/thread_pool.h"
 
 #include "core/error.h"
 
-namespace mtac::rl {
+namespace mtac {
 
 ThreadPool::ThreadPool(int num_threads) {
   ThrowUnless(num_threads >= 1, "the number of threads must be at least 1");
@@ -66,4 +66,4 @@ void ThreadPool::WorkerLoop(int thread_index) {
   }
 }
 
-}  // namespace mtac::rl
+}  // namespace mtac

@@ -6,9 +6,9 @@
 #include <thread>
 #include <vector>
 
-#include "rl/thread_pool.h"
+#include "core/thread_pool.h"
 
-namespace mtac::rl {
+namespace mtac {
 namespace {
 
 TEST_CASE("ThreadPool runs each task exactly once and can be reused", "[thread_pool]") {
@@ -44,4 +44,4 @@ TEST_CASE("ThreadPool rethrows a task's exception on the caller", "[thread_pool]
 }
 
 }  // namespace
-}  // namespace mtac::rl
+}  // namespace mtac
