@@ -41,6 +41,8 @@ artifacts/terrain/%.h5: configs/terrain/%.yaml $(MTAC)
 
 # Stage 2: train-expert. Each expert trains on its own curriculum; the generalist on the mixed
 # one. Independent of each other, so `make -j2 experts` trains two at once (one thread each).
+# An existing policy file is kept (delete it to retrain); stage skipping by recorded config is
+# still to come.
 PROFILE ?= quick
 EXPERTS := bumpy stairs steps generalist
 POLICY_DIR := artifacts/policies
@@ -55,8 +57,8 @@ TRAIN_THREADS ?= $(if $(filter -j%,$(MAKEFLAGS)),1,$(JOBS))
 experts: terrain
 	@$(MAKE) --no-print-directory $(POLICY_FILES)
 
-$(POLICY_DIR)/%$(POLICY_SUFFIX).h5: configs/experts/%.yaml configs/profiles/$(PROFILE).yaml | artifacts/terrain/%.h5
-	$(MTAC) train-expert --config $< --profile $(PROFILE) --out $@ --threads $(TRAIN_THREADS)
+$(POLICY_DIR)/%$(POLICY_SUFFIX).h5: | configs/experts/%.yaml configs/profiles/$(PROFILE).yaml artifacts/terrain/%.h5
+	$(MTAC) train-expert --config configs/experts/$*.yaml --profile $(PROFILE) --out $@ --threads $(TRAIN_THREADS)
 
 # The flat-ground walking milestone (not part of the paper's tables).
 flat: build
