@@ -1,0 +1,48 @@
+// mtac play on a tiny trained policy: rollout datasets and their shapes, and bad input.
+
+#include "stages/play_stage.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/hdf5_file.h"
+#include "stages/train_expert_stage.h"
+#include "test_util.h"
+
+using namespace mtac::stages;
+
+TEST_CASE("play writes (steps x episodes x k) rollouts and a summary", "[stages][play]") {
+  mtac::testing::TempDir dir("play");
+  TrainExpertConfig c = mtac::config::LoadFromText<TrainExpertConfig>(
+      "name: tiny\nsim: {urdf: " + std::string(MTAC_SOURCE_DIR) +
+          "/configs/robots/anymal_c.urdf}\nenv: {num_envs: 2, terrain: {file: plane, curriculum: "
+          "false}}\n"
+          "ppo: {num_steps_per_env: 4, num_mini_batches: 1, actor_hidden_dims: [8], "
+          "critic_hidden_dims: [8]}\n"
+          "train: {max_iterations: 1}\n",
+      "tiny.yaml");
+  TrainExpertOptions train;
+  train.out = dir / "tiny.h5";
+  train.quiet = true;
+  RunTrainExpert(c, mtac::config::ToYaml(c), train);
+
+  PlayOptions o;
+  o.policy = dir / "tiny.h5";
+  o.duration_s = 0.4;  // 20 policy steps
+  o.num_episodes = 3;
+  o.out = dir / "play.h5";
+  const PlaySummary s = RunPlay(o);
+  CHECK(s.num_episodes == 3);
+  mtac::h5::Reader r(o.out);
+  CHECK(r.ReadArray<double>("/rollout/time_s").dims == std::vector<hsize_t>{20});
+  CHECK(r.ReadArray<double>("/rollout/p_GB_G").dims == std::vector<hsize_t>{20, 3, 3});
+  CHECK(r.ReadArray<double>("/rollout/joint_target_rad").dims == std::vector<hsize_t>{20, 3, 12});
+  CHECK(r.ReadArray<uint8_t>("/rollout/foot_contact").dims == std::vector<hsize_t>{20, 3, 4});
+  CHECK(r.ReadArray<uint8_t>("/summary/fell").size() == 3);
+  // The commanded velocity is recorded as given.
+  const auto command = r.ReadArray<double>("/rollout/command").data;
+  CHECK(command[0] == 1.0);
+  CHECK(command[1] == 0.0);
+
+  o.course = 0;  // a plane has no courses
+  CHECK_THROWS_WITH(RunPlay(o), Catch::Contains("--course 0: the terrain has no such course"));
+}
