@@ -7,19 +7,12 @@
 namespace mtac::terrain {
 namespace {
 
-template <class T, class F>
-std::vector<T> Column(const std::vector<Tile>& tiles, F get) {
+// One table column: get(row) for every row of tiles or courses.
+template <class T, class Rows, class F>
+std::vector<T> Column(const Rows& rows, F get) {
   std::vector<T> out;
-  out.reserve(tiles.size());
-  for (const auto& t : tiles) out.push_back(get(t));
-  return out;
-}
-
-template <class T, class F>
-std::vector<T> CourseColumn(const std::vector<Course>& courses, F get) {
-  std::vector<T> out;
-  out.reserve(courses.size());
-  for (const auto& c : courses) out.push_back(get(c));
+  out.reserve(rows.size());
+  for (const auto& r : rows) out.push_back(get(r));
   return out;
 }
 
@@ -68,24 +61,21 @@ void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,
   const auto& c = map.courses;
   const hsize_t m = c.size();
   w.CreateGroup("/courses");
-  w.WriteStrings("/courses/name",
-                 CourseColumn<std::string>(c, [](const Course& x) { return x.name; }));
+  w.WriteStrings("/courses/name", Column<std::string>(c, [](const Course& x) { return x.name; }));
   w.WriteStrings("/courses/terrain_type",
-                 CourseColumn<std::string>(c, [](const Course& x) { return x.terrain_type; }));
+                 Column<std::string>(c, [](const Course& x) { return x.terrain_type; }));
   w.WriteArray("/courses/difficulty_scale",
-               CourseColumn<double>(c, [](const Course& x) { return x.difficulty_scale; }));
+               Column<double>(c, [](const Course& x) { return x.difficulty_scale; }));
   w.WriteArray("/courses/realization",
-               CourseColumn<int32_t>(c, [](const Course& x) { return x.realization; }));
+               Column<int32_t>(c, [](const Course& x) { return x.realization; }));
   const auto starts = Flatten<3>(c, [](const Course& x) { return x.start_m; });
   w.WriteArray("/courses/start_m", starts.data(), {m, 3});
   w.WriteArray("/courses/start_x_m",
-               CourseColumn<double>(c, [](const Course& x) { return x.start_x_m; }));
+               Column<double>(c, [](const Course& x) { return x.start_x_m; }));
   w.WriteArray("/courses/finish_x_m",
-               CourseColumn<double>(c, [](const Course& x) { return x.finish_x_m; }));
-  w.WriteArray("/courses/y_min_m",
-               CourseColumn<double>(c, [](const Course& x) { return x.y_min_m; }));
-  w.WriteArray("/courses/y_max_m",
-               CourseColumn<double>(c, [](const Course& x) { return x.y_max_m; }));
+               Column<double>(c, [](const Course& x) { return x.finish_x_m; }));
+  w.WriteArray("/courses/y_min_m", Column<double>(c, [](const Course& x) { return x.y_min_m; }));
+  w.WriteArray("/courses/y_max_m", Column<double>(c, [](const Course& x) { return x.y_max_m; }));
   w.Commit();
 }
 
