@@ -110,6 +110,8 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
   });
   PutRows(w, g + "/start_p_GB_G", n, 3,
           [&](int i, double* o) { Eigen::Map<Eigen::Vector3d>{o} = robots_[i].start_p_GB_G; });
+  PutRows(w, g + "/track_heading", n, 1,
+          [&](int i, double* o) { o[0] = robots_[i].track_heading; });
   PutRows(w, g + "/action", n, nd, [&](int i, double* o) { Copy(robots_[i].action, o); });
   PutRows(w, g + "/last_action", n, nd, [&](int i, double* o) { Copy(robots_[i].last_action, o); });
   PutRows(w, g + "/joint_pos_rel", n, nd,
@@ -252,6 +254,9 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   GetRows(r, g + "/start_p_GB_G", n, 3, [&](int i, const double* v) {
     robots_[i].start_p_GB_G = Eigen::Map<const Eigen::Vector3d>(v);
   });
+  if (r.Has(g + "/track_heading"))  // absent in files written before heading tracking existed
+    GetRows(r, g + "/track_heading", n, 1,
+            [&](int i, const double* v) { robots_[i].track_heading = v[0] != 0.0; });
   GetRows(r, g + "/action", n, nd, [&](int i, const double* v) { Copy(v, robots_[i].action); });
   GetRows(r, g + "/last_action", n, nd,
           [&](int i, const double* v) { Copy(v, robots_[i].last_action); });

@@ -173,8 +173,9 @@ void LocomotionEnv::ReadJointState(int i) {
   }
 }
 
-void LocomotionEnv::SetFixedCommand(int i, const Command& command) {
+void LocomotionEnv::SetFixedCommand(int i, const Command& command, bool track_heading) {
   robots_[i].fixed_command = true;
+  robots_[i].track_heading = track_heading;
   robots_[i].command = command;
 }
 
@@ -250,7 +251,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     const Eigen::Vector3d v_GB_B = R_GB.transpose() * sim::v_GB_G(d);
     const Eigen::Vector3d w_GB_B = R_GB.transpose() * sim::w_GB_G(d);
     if (!r.fixed_command && r.episode_step % resample_interval_steps_ == 0) ResampleCommand(i);
-    if (config_.commands.heading_command && !r.fixed_command) {
+    if ((config_.commands.heading_command && !r.fixed_command) || r.track_heading) {
       const Eigen::Vector3d forward = R_GB.col(0);
       r.command.ang_vel_yaw_rad_per_s =
           HeadingYawRate(r.command.heading_rad, std::atan2(forward.y(), forward.x()),

@@ -57,8 +57,10 @@ class LocomotionEnv final : public VecEnv {
   void GetObservations(std::span<float> observations) const override;
   void Step(std::span<const float> actions, const StepOutput& output) override;
 
-  // Fixes robot `i`'s command (evaluation, play); a fixed command is never resampled.
-  void SetFixedCommand(int i, const Command& command);
+  // Fixes robot `i`'s command (evaluation, play); a fixed command is never resampled. With
+  // `track_heading`, its yaw rate is set every step by the heading controller from
+  // command.heading_rad (as legged_gym's heading mode), so the robot keeps facing that way.
+  void SetFixedCommand(int i, const Command& command, bool track_heading = false);
   // Starts robot `i` at a given position (G) and yaw instead of a tile origin (evaluation).
   void SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double yaw_rad);
 
@@ -87,6 +89,7 @@ class LocomotionEnv final : public VecEnv {
     Eigen::Vector3d origin_G = Eigen::Vector3d::Zero();
     Command command;
     bool fixed_command = false;
+    bool track_heading = false;
     bool fixed_start = false;
     Eigen::Vector3d start_p_GB_G = Eigen::Vector3d::Zero();
     double start_yaw_rad = 0.0;

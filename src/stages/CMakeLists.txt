@@ -1,6 +1,7 @@
 add_library(mtac_stages STATIC
   gnuplot.cc
   play_stage.cc
+  policy_driver.cc
   policy_file.cc
   policy_inference.cc
   rollout_recorder.cc

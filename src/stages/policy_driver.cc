@@ -1,0 +1,44 @@
+#include "stages/policy_driver.h"
+
+#include "core/error.h"
+#include "core/hdf5_file.h"
+#include "stages/policy_file.h"
+#include "stages/policy_inference.h"
+
+namespace mtac::stages {
+namespace {
+
+// One low-level policy: its actor mean for every robot.
+class SinglePolicyDriver final : public PolicyDriver {
+ public:
+  SinglePolicyDriver(LoadedPolicy policy, int num_robots)
+      : policy_(std::move(policy)), inference_(*policy_.model, num_robots) {}
+  const TrainExpertConfig& low_level_config() const override { return policy_.config; }
+  void ResetEpisode(int) override {}
+  void Act(const env::LocomotionEnv& env, std::span<const float> observations,
+           std::span<float> actions) override {
+    inference_.Act(observations.data(), env.num_envs(), actions.data());
+  }
+
+ private:
+  LoadedPolicy policy_;
+  PolicyInference inference_;
+};
+
+}  // namespace
+
+std::unique_ptr<PolicyDriver> LoadPolicyDriver(const std::filesystem::path& path, int num_robots) {
+  std::string schema;
+  {
+    const h5::Reader reader(path);
+    if (!reader.HasAttribute("/", "schema"))
+      throw Error(path.string() + ": not an mtac artifact (no 'schema' attribute)");
+    schema = reader.GetStringAttribute("/", "schema");
+  }
+  if (schema == kPolicySchema)
+    return std::make_unique<SinglePolicyDriver>(LoadPolicy(path), num_robots);
+  throw Error(path.string() + ": schema '" + schema + "' is not a policy (expected '" +
+              kPolicySchema + "')");
+}
+
+}  // namespace mtac::stages
