@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "cli/play_command.h"
+#include "cli/report_command.h"
 #include "cli/terrain_command.h"
 #include "cli/tool_commands.h"
 #include "cli/train_expert_command.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
+  mtac::cli::AddReportCommand(app);
   mtac::cli::AddPlayCommand(app);
   mtac::cli::AddPlotTrainingCommand(app);
   mtac::cli::AddRobotInfoCommand(app);

@@ -1,0 +1,344 @@
+// mtac report on a small synthetic evaluation file: every table, figure and the README written,
+// table rows matching the trial counts, and bad input failing with one error and no output.
+
+#include "stages/report_stage.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "eval/results_table.h"
+#include "stages/policy_file.h"
+#include "stages/train_expert_config.h"
+#include "test_util.h"
+
+using namespace mtac;
+using namespace mtac::stages;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A policy file with what the report reads: provenance, name, iteration and a training log.
+void WriteFakePolicy(const std::filesystem::path& path, const std::string& name) {
+  TrainExpertConfig config;
+  config.name = name;
+  config.env.num_envs = 512;
+  config.train.max_iterations = 750;
+  h5::Writer w(path);
+  ArtifactHeader header;
+  header.schema = kPolicySchema;
+  header.schema_version = kPolicySchemaVersion;
+  header.stage = "train-expert";
+  header.config_yaml = config::ToYaml(config);
+  header.seed = 7;
+  WriteProvenance(w, header);
+  w.SetAttribute("/", "name", name);
+  w.WriteScalar<int64_t>("/progress/iteration", 3);
+  for (const char* column : {"iteration", "mean_step_reward", "lin_vel_error_mps",
+                             "yaw_rate_error_rad_per_s", "terrain_level", "mean_episode_length",
+                             "fall_rate", "mean_swing_time_s", "reward_feet_air_time"})
+    w.WriteArray<double>(std::string("/log/") + column, {0.0, 1.0, 2.0});
+  w.Commit();
+}
+
+struct TrialSpec {
+  int policy;
+  const char* terrain;
+  double scale;
+  double velocity;
+  int trial;
+  bool success;
+  const char* outcome;
+};
+
+// stairs: the expert (MTAC) 2 trials at 50 % and 3 at 100 %, the generalist 2 at 100 %; test map:
+// the generalist 2 trials, MTAC with experts 2 trials. 5 rollout samples per trial.
+const std::vector<TrialSpec> kTrials = {{0, "stairs", 0.5, 0.75, 0, true, "finished"},
+                                        {0, "stairs", 0.5, 0.75, 1, true, "finished"},
+                                        {0, "stairs", 1.0, 0.75, 0, true, "finished"},
+                                        {0, "stairs", 1.0, 0.75, 1, false, "fell"},
+                                        {0, "stairs", 1.0, 0.75, 2, true, "finished"},
+                                        {1, "stairs", 1.0, 0.75, 0, false, "fell"},
+                                        {1, "stairs", 1.0, 0.75, 1, false, "timed_out"},
+                                        {1, "test_map", kNaN, 1.0, 0, true, "finished"},
+                                        {1, "test_map", kNaN, 1.0, 1, false, "fell"},
+                                        {2, "test_map", kNaN, 1.0, 0, true, "finished"},
+                                        {2, "test_map", kNaN, 1.0, 1, true, "finished"}};
+constexpr int kSamples = 5;
+
+struct FileOptions {
+  std::string schema = "mtac.evaluation";
+  std::string skip;                                  // a dataset left out
+  std::function<void(h5::Writer&)> extra = nullptr;  // written after the rest
+};
+
+void WriteEvaluation(const testing::TempDir& dir, const std::filesystem::path& path,
+                     const FileOptions& o = {}) {
+  WriteFakePolicy(dir / "stairs.h5", "stairs");
+  WriteFakePolicy(dir / "generalist.h5", "generalist");
+  h5::Writer w(path);
+  ArtifactHeader header;
+  header.schema = o.schema;
+  header.stage = "evaluate";
+  header.config_yaml = "name: tiny\nrows: {num_trials: 3}\n";
+  header.seed = 5;
+  WriteProvenance(w, header);
+  w.SetAttribute(
+      "/", "input_paths",
+      std::vector<std::string>{(dir / "stairs.h5").string(), (dir / "generalist.h5").string(),
+                               (dir / "missing.h5").string()});
+  w.SetAttribute("/", "name", "tiny");
+  const auto strings = [&](const std::string& name, const std::vector<std::string>& values) {
+    if (name != o.skip) w.WriteStrings(name, values);
+  };
+  const auto array = [&](const std::string& name, const auto& values) {
+    if (name != o.skip) w.WriteArray(name, values);
+  };
+  strings("/policies/name", {"expert", "generalist", "mtac"});
+  strings("/policies/label", {"MTAC", "Generalized PPO", "MTAC (integrated)"});
+  strings("/policies/file_pattern", {(dir / "{terrain}.h5").string(),
+                                     (dir / "generalist.h5").string(), (dir / "mtac.h5").string()});
+  std::vector<int32_t> policy, trial, course;
+  std::vector<std::string> terrain, course_name, policy_file, outcome;
+  std::vector<double> scale, velocity, time, duration, distance, vx, vy, yaw, lin;
+  std::vector<uint8_t> success;
+  std::vector<int64_t> offset, length;
+  for (size_t i = 0; i < kTrials.size(); ++i) {
+    const TrialSpec& t = kTrials[i];
+    policy.push_back(t.policy);
+    terrain.push_back(t.terrain);
+    scale.push_back(t.scale);
+    velocity.push_back(t.velocity);
+    trial.push_back(t.trial);
+    course.push_back(t.trial);
+    course_name.push_back(std::string(t.terrain) + "_" + std::to_string(t.trial));
+    policy_file.push_back(t.policy == 0   ? (dir / "stairs.h5").string()
+                          : t.policy == 1 ? (dir / "generalist.h5").string()
+                                          : (dir / "mtac.h5").string());
+    success.push_back(t.success ? 1 : 0);
+    outcome.push_back(t.outcome);
+    time.push_back(t.success ? 10.0 + t.trial : kNaN);
+    duration.push_back(12.0);
+    distance.push_back(t.success ? 8.0 : 3.0);
+    vx.push_back(0.1);
+    vy.push_back(0.05);
+    yaw.push_back(0.2);
+    lin.push_back(0.12);
+    offset.push_back(static_cast<int64_t>(i) * kSamples);
+    length.push_back(kSamples);
+  }
+  array("/trials/policy", policy);
+  strings("/trials/terrain_type", terrain);
+  array("/trials/difficulty_scale", scale);
+  array("/trials/velocity_mps", velocity);
+  array("/trials/trial", trial);
+  array("/trials/course", course);
+  strings("/trials/course_name", course_name);
+  strings("/trials/policy_file", policy_file);
+  array("/trials/success", success);
+  strings("/trials/outcome", outcome);
+  array("/trials/time_to_finish_s", time);
+  array("/trials/duration_s", duration);
+  array("/trials/distance_m", distance);
+  array("/trials/mean_abs_vx_error_mps", vx);
+  array("/trials/mean_abs_vy_mps", vy);
+  array("/trials/mean_abs_yaw_rate_error_rad_per_s", yaw);
+  array("/trials/mean_lin_vel_error_mps", lin);
+  array("/trials/rollout_offset", offset);
+  array("/trials/rollout_length", length);
+
+  const hsize_t s = kTrials.size() * kSamples;
+  std::vector<float> t_s, xyz(3 * s), joints(12 * s), targets(12 * s);
+  // active_expert and terrain_family are int8 in the file; int32 here reads back the same.
+  std::vector<int32_t> expert, family;
+  for (size_t i = 0; i < kTrials.size(); ++i)
+    for (int k = 0; k < kSamples; ++k) {
+      t_s.push_back(0.02f * static_cast<float>(k));
+      const bool with_experts = kTrials[i].policy == 2;
+      // Families per sample: stairs, stairs, bumpy, bumpy, outside.
+      family.push_back(k < 2 ? 0 : k < 4 ? 1 : -1);
+      // Experts: stairs, stairs, bumpy, stairs, steps: stairs 100 % on stairs, 50/50 on bumpy.
+      const int experts[kSamples] = {0, 0, 1, 0, 2};
+      expert.push_back(with_experts ? experts[k] : -1);
+    }
+  for (size_t k = 0; k < 12 * s; ++k) {
+    joints[k] = 0.01f * static_cast<float>(k % 12);
+    targets[k] = joints[k] + 0.05f;
+  }
+  w.CreateGroup("/rollouts");
+  array("/rollouts/t_s", t_s);
+  for (const char* name : {"p_GB_G", "rpy_GB_rad", "v_GB_B", "w_GB_B", "command"})
+    if (o.skip != std::string("/rollouts/") + name)
+      w.WriteArray(std::string("/rollouts/") + name, xyz.data(), {s, 3});
+  if (o.skip != "/rollouts/joint_pos_rad")
+    w.WriteArray("/rollouts/joint_pos_rad", joints.data(), {s, 12});
+  w.WriteArray("/rollouts/joint_target_rad", targets.data(), {s, 12});
+  std::vector<uint8_t> contact(4 * s, 1);
+  w.WriteArray("/rollouts/foot_contact", contact.data(), {s, 4});
+  array("/rollouts/active_expert", expert);
+  array("/rollouts/terrain_family", family);
+  w.SetAttribute("/rollouts", "dt_s", 0.02);
+  w.SetAttribute(
+      "/rollouts", "joint_names",
+      std::vector<std::string>{"LF_HAA", "LF_HFE", "LF_KFE", "RF_HAA", "RF_HFE", "RF_KFE", "LH_HAA",
+                               "LH_HFE", "LH_KFE", "RH_HAA", "RH_HFE", "RH_KFE"});
+  w.SetAttribute("/rollouts", "foot_names", std::vector<std::string>{"LF", "RF", "LH", "RH"});
+  w.SetAttribute("/rollouts", "terrain_family_names", std::vector<std::string>{"stairs", "bumpy"});
+  w.SetAttribute("/rollouts", "expert_names", std::vector<std::string>{"stairs", "bumpy", "steps"});
+  if (o.extra) o.extra(w);
+  w.Commit();
+}
+
+ReportOptions Options(const testing::TempDir& dir) {
+  ReportOptions o;
+  o.in = dir / "eval.h5";
+  o.out = dir / "report";
+  o.paper = std::string(MTAC_SOURCE_DIR) + "/configs/paper_results.yaml";
+  o.profiles_dir = std::string(MTAC_SOURCE_DIR) + "/configs/profiles";
+  return o;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    lines.push_back(text.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("report writes the tables, figures and README of an evaluation", "[stages][report]") {
+  testing::TempDir dir("report");
+  const ReportOptions o = Options(dir);
+  WriteEvaluation(dir, o.in);
+  const ReportSummary s = RunReport(o);
+  CHECK(s.num_trials == 11);
+  CHECK(s.num_cells == 5);
+  for (const char* name :
+       {"README.md", "table_stairs.md", "table_stairs.tex", "table_stairs.csv", "table_test_map.md",
+        "table_test_map.tex", "table_test_map.csv", "completion_rates.csv", "completion_stairs.png",
+        "completion_test_map.png", "tracking_expert_stairs.png", "joints_expert_stairs.png",
+        "tracking_generalist_stairs.png", "tracking_generalist_test_map.png",
+        "tracking_mtac_test_map.png", "joints_mtac_test_map.png", "training_curves.png"}) {
+    INFO(name);
+    CHECK(std::filesystem::exists(o.out / name));
+  }
+  CHECK(s.files.back() == o.out / "README.md");
+  for (const auto& entry : std::filesystem::directory_iterator(o.out))
+    CHECK(entry.path().extension() != ".tmp");
+  CHECK_FALSE(std::filesystem::exists(o.out / "table_bumpy.md"));  // no bumpy trials
+
+  // Stairs: the paper's row order; our counts beside the paper's values; paper rows not run.
+  const std::string md = testing::ReadText(o.out / "table_stairs.md");
+  const auto lines = Lines(md);
+  std::vector<std::string> rows;
+  for (const auto& line : lines)
+    if (line.rfind("| MTAC", 0) == 0 || line.rfind("| Generalized PPO", 0) == 0)
+      rows.push_back(line);
+  REQUIRE(rows.size() == 8);  // Table I has 8 rows
+  CHECK(rows[0] ==
+        "| MTAC | Stairs | 50% | 0.75 | 100% | [34%, 100%] | 2 | 100% | 10.5 | 0 | 8.00 |");
+  CHECK(rows[1] == "| Generalized PPO | Stairs | 50% | 0.75 | not run | - | 0 | 50% | - | - | - |");
+  CHECK(rows[2] ==
+        "| MTAC | Stairs | 100% | 0.75 | 67% | [21%, 94%] | 3 | 100% | 11.0 | 1 | 6.33 |");
+  CHECK(rows[3] ==
+        "| Generalized PPO | Stairs | 100% | 0.75 | 0% | [0%, 66%] | 2 | 30% | - | 1 | 3.00 |");
+  CHECK(rows[7] ==
+        "| Generalized PPO | Stairs | 100% | 1.75 | not run | - | 0 | 13% | - | - | - |");
+
+  // The CSV holds the same cells as the Markdown.
+  const eval::Table csv = eval::ParseCsv(testing::ReadText(o.out / "table_stairs.csv"), "csv");
+  REQUIRE(csv.rows.size() == 8);
+  CHECK(csv.header[4] == "C.R.");
+  CHECK(csv.rows[2][5] == "[21%, 94%]");
+  CHECK(csv.rows[2][6] == "3");
+  const std::string tex = testing::ReadText(o.out / "table_stairs.tex");
+  CHECK(tex.find("MTAC & Stairs & 100\\% & 0.75 & 67\\% & [21\\%, 94\\%] & 3 & 100\\%") !=
+        std::string::npos);
+
+  // Test map: per policy, with the experts' shares of time per terrain family.
+  const std::string map = testing::ReadText(o.out / "table_test_map.md");
+  CHECK(map.find("| Generalized PPO | 1.00 | 50% | [9%, 91%] | 2 | 10.0 | 0.100 | 0.200 | 1 | "
+                 "5.50 | - | - | not reported |") != std::string::npos);
+  CHECK(map.find("| MTAC (integrated) | 1.00 | 100% | [34%, 100%] | 2 | 10.5 | 0.100 | 0.200 | 0 "
+                 "| 8.00 | stairs 100%, bumpy 0%, steps 0% | stairs 50%, bumpy 50%, steps 0% | "
+                 "not reported |") != std::string::npos);
+
+  // Raw numbers per cell.
+  const eval::Table raw = eval::ParseCsv(testing::ReadText(o.out / "completion_rates.csv"), "raw");
+  REQUIRE(raw.rows.size() == 5);
+  CHECK(raw.rows[1][0] == "expert");
+  CHECK(raw.rows[1][5] == "3");
+  CHECK(raw.rows[1][6] == "2");
+  CHECK(raw.rows[1][10] == "1");
+
+  // README: tables first, then figures, then how it was produced; notes for skipped files.
+  const std::string readme = testing::ReadText(o.out / "README.md");
+  const size_t tables = readme.find("## Tables");
+  const size_t figures = readme.find("## Figures");
+  const size_t how = readme.find("## How this was produced");
+  CHECK(tables != std::string::npos);
+  CHECK(tables < figures);
+  CHECK(figures < how);
+  CHECK(readme.find(rows[2]) != std::string::npos);
+  CHECK(readme.find(
+            "![Stair pyramid completion rates (the paper's Table I)](completion_stairs.png)") !=
+        std::string::npos);
+  CHECK(readme.find("(tracking_expert_stairs.png)") != std::string::npos);
+  CHECK(readme.find("(training_curves.png)") != std::string::npos);
+  CHECK(readme.find("missing.h5`: file missing") != std::string::npos);
+  CHECK(readme.find("mtac.h5`: file missing") != std::string::npos);
+  CHECK(readme.find("| quick (by budget) | 512 | 3 of 750 | 7 |") != std::string::npos);
+  CHECK(readme.find("rows: {num_trials: 3}") != std::string::npos);
+  // The representative stairs rollout of the expert: scale 1.0, lowest velocity, trial 0.
+  CHECK(readme.find("MTAC (expert) on Stairs: difficulty 100%, 0.75 m/s, trial 0, course "
+                    "stairs_0: finished") != std::string::npos);
+}
+
+TEST_CASE("report rejects bad input with one error and writes nothing", "[stages][report]") {
+  testing::TempDir dir("report_bad");
+  ReportOptions o = Options(dir);
+  const auto fails_with = [&](const std::string& message) {
+    INFO(message);
+    CHECK_THROWS_WITH(RunReport(o), Catch::Contains(message));
+    CHECK_FALSE(std::filesystem::exists(o.out));
+  };
+  fails_with(o.in.string() + ": file not found");
+
+  WriteEvaluation(dir, o.in, {.skip = "/trials/outcome"});
+  fails_with(o.in.string() + ": missing dataset /trials/outcome");
+
+  WriteEvaluation(dir, o.in, {.skip = "/rollouts/joint_pos_rad"});
+  fails_with(o.in.string() + ": missing dataset /rollouts/joint_pos_rad");
+
+  WriteEvaluation(dir, o.in, {.schema = "mtac.policy", .skip = ""});
+  fails_with("schema is 'mtac.policy', expected 'mtac.evaluation'");
+
+  WriteEvaluation(dir, o.in, {.skip = "/trials/success", .extra = [](h5::Writer& w) {
+                                w.WriteArray<uint8_t>("/trials/success", {1, 0});
+                              }});
+  fails_with("dataset /trials/success has 2 rows, expected 11 (as /trials/policy)");
+
+  WriteEvaluation(dir, o.in, {.skip = "/trials/policy", .extra = [](h5::Writer& w) {
+                                w.WriteArray<int32_t>("/trials/policy",
+                                                      std::vector<int32_t>(11, 3));
+                              }});
+  fails_with("/trials row 0: policy 3 is not an index into the 3 entries of /policies");
+
+  WriteEvaluation(dir, o.in);
+  o.paper = dir / "paper.yaml";
+  testing::WriteText(o.paper, "results:\n  - {table: 1, policy_label: MTAC, terrain: stairs}\n");
+  fails_with(o.paper.string() + ": results[0].terrain: unknown key");
+}
