@@ -7,3 +7,15 @@ train_expert:
   train:
     max_iterations: 1500
     save_interval: 50
+train_high:
+  episodes:
+    num_envs_per_terrain: 256
+  ppo:
+    num_steps_per_env: 16
+    actor_hidden_dims: [128, 128]
+    critic_hidden_dims: [128, 128]
+  train:
+    max_iterations: 500
+    save_interval: 10
+evaluate:
+  policy_suffix: _paper

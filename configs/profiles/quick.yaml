@@ -10,3 +10,14 @@ train_expert:
   train:
     max_iterations: 750
     save_interval: 25
+train_high:
+  episodes:
+    num_envs_per_terrain: 64
+  ppo:
+    num_steps_per_env: 8
+    actor_hidden_dims: [64, 64]
+    critic_hidden_dims: [64, 64]
+  train:
+    max_iterations: 150
+    save_interval: 5
+evaluate: {}

@@ -24,3 +24,24 @@ train_expert:
   train:
     max_iterations: 2
     save_interval: 1
+train_high:
+  episodes:
+    num_envs_per_terrain: 4
+    goal_distance_m: 4.0
+  ppo:
+    num_steps_per_env: 2
+    num_mini_batches: 2
+    actor_hidden_dims: [16]
+    critic_hidden_dims: [16]
+  train:
+    max_iterations: 2
+    save_interval: 1
+evaluate:
+  policy_suffix: _smoke
+  rows:
+    velocities_mps: [1.75]
+    num_trials: 1
+  test_map:
+    num_trials: 1
+  trial:
+    time_budget_factor: 0.5

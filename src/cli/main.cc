@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/evaluate_command.h"
 #include "cli/play_command.h"
 #include "cli/report_command.h"
 #include "cli/terrain_command.h"
 #include "cli/tool_commands.h"
 #include "cli/train_expert_command.h"
+#include "cli/train_high_command.h"
 #include "core/error.h"
 #include "core/version.h"
 
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
+  mtac::cli::AddTrainHighCommand(app);
+  mtac::cli::AddEvaluateCommand(app);
   mtac::cli::AddReportCommand(app);
   mtac::cli::AddPlayCommand(app);
   mtac::cli::AddPlotTrainingCommand(app);

@@ -14,7 +14,7 @@ void AddPlayCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "play",
       "Run a trained policy with a fixed command; write rollouts (HDF5) and a gait diagram (PNG)");
-  command->add_option("--policy", o->policy, "Policy file (artifacts/policies/NAME.h5)")
+  command->add_option("--policy", o->policy, "Policy file: an expert or a high-level (MTAC) policy")
       ->required();
   command->add_option("--terrain", o->terrain, "Terrain file, or 'plane'");
   command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)");

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/config_options.h"
+#include "core/up_to_date.h"
 #include "stages/terrain_stage.h"
 
 namespace mtac::cli {
@@ -15,6 +16,7 @@ void AddTerrainCommand(CLI::App& app) {
     std::filesystem::path out;
     std::filesystem::path picture;
     bool no_picture = false;
+    bool force = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -25,6 +27,8 @@ void AddTerrainCommand(CLI::App& app) {
   command->add_option("--picture", options->picture,
                       "Shaded top-view PNG to write (default: next to --out, with .png)");
   command->add_flag("--no-picture", options->no_picture, "Do not write the picture");
+  command->add_flag("--force", options->force,
+                    "Regenerate even when the output is up to date (same config and version)");
   command->callback([options] {
     const auto request = MakeLoadRequest(options->config, "terrain");
     const auto config = config::Load<terrain::TerrainConfig>(request);
@@ -35,6 +39,15 @@ void AddTerrainCommand(CLI::App& app) {
       picture = options->picture.empty()
                     ? std::filesystem::path(options->out).replace_extension(".png")
                     : options->picture;
+    if (!options->force) {
+      const FreshnessCheck check =
+          CheckFreshness(options->out, terrain::TerrainHeader(yaml, config.seed));
+      if (check.freshness == Freshness::kUpToDate &&
+          (!picture || std::filesystem::exists(*picture))) {
+        std::printf("terrain: %s is up to date\n", options->out.c_str());
+        return;
+      }
+    }
     const auto s = stages::RunTerrainStage(config, yaml, options->out, picture);
     std::printf("terrain: wrote %s (%s, %d x %d cells, %zu tiles, %zu courses) in %.2f s%s%s\n",
                 options->out.c_str(), config.layout.c_str(), s.nx, s.ny, s.num_tiles, s.num_courses,

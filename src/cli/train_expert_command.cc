@@ -7,13 +7,15 @@
 #include <memory>
 
 #include "cli/config_options.h"
+#include "core/hdf5_file.h"
+#include "core/up_to_date.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
 namespace {
 
 std::atomic<bool> g_stop_requested{false};
-extern "C" void RequestStop(int) { g_stop_requested.store(true); }
+extern "C" void RequestTrainExpertStop(int) { g_stop_requested.store(true); }
 
 }  // namespace
 
@@ -24,6 +26,7 @@ void AddTrainExpertCommand(CLI::App& app) {
     bool resume = false;
     int threads = 2;
     bool quiet = false;
+    bool force = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -36,6 +39,8 @@ void AddTrainExpertCommand(CLI::App& app) {
   command->add_option("--threads", options->threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   command->add_flag("--quiet", options->quiet, "No per-iteration progress lines");
+  command->add_flag("--force", options->force,
+                    "Train from scratch even when --out is up to date or resumable");
   command->callback([options] {
     const auto config =
         config::Load<stages::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
@@ -46,11 +51,31 @@ void AddTrainExpertCommand(CLI::App& app) {
                   ? std::filesystem::path("artifacts/policies") / (config.name + ".h5")
                   : options->out;
     run.resume = options->resume;
+    if (!options->resume && !options->force) {
+      // Stage skipping: an up-to-date policy is kept; an unfinished run of the same config is
+      // continued.
+      FreshnessCheck check =
+          CheckFreshness(run.out, stages::TrainExpertHeader(config, yaml, /*complete=*/true));
+      // A finished run of a smaller budget is continued to this one's train.max_iterations.
+      if (check.freshness == Freshness::kUpToDate &&
+          h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <
+              config.train.max_iterations)
+        check.freshness = Freshness::kIncomplete;
+      if (check.freshness == Freshness::kUpToDate) {
+        std::printf("train-expert: %s is up to date\n", run.out.c_str());
+        return;
+      }
+      if (check.freshness == Freshness::kIncomplete) {
+        std::printf("train-expert: %s is an unfinished run of this config; resuming it\n",
+                    run.out.c_str());
+        run.resume = true;
+      }
+    }
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     run.stop = &g_stop_requested;
-    std::signal(SIGINT, RequestStop);
-    std::signal(SIGTERM, RequestStop);
+    std::signal(SIGINT, RequestTrainExpertStop);
+    std::signal(SIGTERM, RequestTrainExpertStop);
     const auto s = stages::RunTrainExpert(config, yaml, run);
     std::printf(
         "train-expert: %s %s at iteration %lld in %.1f s; reward/step %.4f, terrain level %.2f, "

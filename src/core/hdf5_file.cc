@@ -27,6 +27,7 @@ hid_t NativeType() {
   if constexpr (std::is_same_v<T, int32_t>) return H5T_NATIVE_INT32;
   if constexpr (std::is_same_v<T, int64_t>) return H5T_NATIVE_INT64;
   if constexpr (std::is_same_v<T, uint8_t>) return H5T_NATIVE_UINT8;
+  if constexpr (std::is_same_v<T, int8_t>) return H5T_NATIVE_INT8;
   if constexpr (std::is_same_v<T, uint64_t>) return H5T_NATIVE_UINT64;
 }
 
@@ -89,7 +90,7 @@ std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn r
 // ---------------------------------------------------------------------------------------------
 // Writer
 
-Writer::Writer(std::filesystem::path path) : path_(std::move(path)) {
+Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
   SilenceHdf5();
   temp_path_ = path_;
   temp_path_ += ".tmp";
@@ -99,6 +100,18 @@ Writer::Writer(std::filesystem::path path) : path_(std::move(path)) {
     if (ec)
       throw Error(path_.string() + ": cannot create folder " + path_.parent_path().string() + " (" +
                   ec.message() + ")");
+  }
+  if (mode == Mode::kUpdate) {
+    std::error_code ec;
+    std::filesystem::copy_file(path_, temp_path_, std::filesystem::copy_options::overwrite_existing,
+                               ec);
+    if (ec) throw Error(path_.string() + ": cannot copy for update (" + ec.message() + ")");
+    file_ = H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) {
+      std::filesystem::remove(temp_path_, ec);
+      throw Error(path_.string() + ": cannot open HDF5 file for update");
+    }
+    return;
   }
   file_ = H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw Error(temp_path_.string() + ": cannot create HDF5 file");
@@ -141,6 +154,7 @@ template void Writer::WriteArray(const std::string&, const double*, const std::v
 template void Writer::WriteArray(const std::string&, const int32_t*, const std::vector<hsize_t>&);
 template void Writer::WriteArray(const std::string&, const int64_t*, const std::vector<hsize_t>&);
 template void Writer::WriteArray(const std::string&, const uint8_t*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const int8_t*, const std::vector<hsize_t>&);
 template void Writer::WriteArray(const std::string&, const uint64_t*, const std::vector<hsize_t>&);
 
 void Writer::WriteStrings(const std::string& name, const std::vector<std::string>& values) {
@@ -344,6 +358,7 @@ template Array<double> Reader::ReadArray(const std::string&) const;
 template Array<int32_t> Reader::ReadArray(const std::string&) const;
 template Array<int64_t> Reader::ReadArray(const std::string&) const;
 template Array<uint8_t> Reader::ReadArray(const std::string&) const;
+template Array<int8_t> Reader::ReadArray(const std::string&) const;
 template Array<uint64_t> Reader::ReadArray(const std::string&) const;
 
 template <class T>

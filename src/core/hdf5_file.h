@@ -30,12 +30,16 @@ struct Array {
 
 class Writer {
  public:
-  explicit Writer(std::filesystem::path path);
+  enum class Mode {
+    kCreate,  // a new file (PATH.tmp, renamed onto PATH by Commit)
+    kUpdate,  // a copy of the existing PATH to add or replace objects in, renamed back by Commit
+  };
+  explicit Writer(std::filesystem::path path, Mode mode = Mode::kCreate);
   ~Writer();
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Typed arrays: T is float, double, int32_t, int64_t, uint8_t or uint64_t.
+  // Typed arrays: T is float, double, int32_t, int64_t, int8_t, uint8_t or uint64_t.
   template <class T>
   void WriteArray(const std::string& name, const T* data, const std::vector<hsize_t>& dims);
   template <class T>

@@ -2,6 +2,8 @@
 
 #include <ctime>
 
+#include <hdf5.h>
+
 #include "core/sha256.h"
 #include "core/version.h"
 
@@ -16,12 +18,50 @@ std::string UtcNowIso8601() {
   return buffer;
 }
 
+std::string InputFingerprint(const std::filesystem::path& path) {
+  if (H5Fis_hdf5(path.c_str()) > 0) {
+    const h5::Reader reader(path);
+    if (reader.HasAttribute("/", "fingerprint"))
+      return reader.GetStringAttribute("/", "fingerprint");
+  }
+  return Sha256File(path);
+}
+
+namespace {
+
+std::string FingerprintOf(const ArtifactHeader& header,
+                          const std::vector<std::string>& input_fingerprints) {
+  // Length-prefixed fields, so that no two different headers give the same text.
+  std::string text;
+  auto field = [&](const std::string& name, const std::string& value) {
+    text += name + " " + std::to_string(value.size()) + "\n" + value + "\n";
+  };
+  field("schema", header.schema);
+  field("schema_version", std::to_string(header.schema_version));
+  field("stage", header.stage);
+  field("stage_version", std::to_string(header.stage_version));
+  field("config", header.identity_yaml.empty() ? header.config_yaml : header.identity_yaml);
+  field("seed", std::to_string(header.seed));
+  for (const std::string& f : input_fingerprints) field("input", f);
+  return Sha256Hex(text);
+}
+
+}  // namespace
+
+std::string ArtifactFingerprint(const ArtifactHeader& header) {
+  std::vector<std::string> inputs;
+  for (const auto& input : header.inputs) inputs.push_back(InputFingerprint(input));
+  return FingerprintOf(header, inputs);
+}
+
 void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header) {
   std::vector<std::string> paths;
   std::vector<std::string> hashes;
+  std::vector<std::string> fingerprints;
   for (const auto& input : header.inputs) {
     paths.push_back(input.string());
     hashes.push_back(Sha256File(input));
+    fingerprints.push_back(InputFingerprint(input));
   }
   writer.SetAttribute("/", "schema", header.schema);
   writer.SetAttribute("/", "schema_version", header.schema_version);
@@ -35,6 +75,9 @@ void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header) {
   writer.SetAttribute("/", "created_utc", UtcNowIso8601());
   writer.SetAttribute("/", "input_paths", paths);
   writer.SetAttribute("/", "input_sha256", hashes);
+  writer.SetAttribute("/", "input_fingerprints", fingerprints);
+  writer.SetAttribute("/", "fingerprint", FingerprintOf(header, fingerprints));
+  writer.SetAttribute("/", "complete", int64_t{header.complete ? 1 : 0});
 }
 
 Provenance ReadProvenance(const h5::Reader& reader) {

@@ -2,9 +2,16 @@
 // Provenance carried by every mtac artifact as root attributes of its HDF5 file:
 //   schema (e.g. "mtac.terrain"), schema_version, stage, stage_version, mtac_version, git_commit,
 //   git_dirty (0/1), config_yaml (the fully resolved config), seed, created_utc (ISO 8601),
-//   input_paths and input_sha256 (one entry per input artifact, in the same order).
+//   input_paths and input_sha256 (one entry per input artifact, in the same order),
+//   input_fingerprints, fingerprint, complete (0/1).
 // stage_version changes when the meaning of a stage's output changes (not with every commit), so
 // an artifact stays valid across unrelated commits.
+//
+// The fingerprint is what makes stage skipping work (core/up_to_date.h): a SHA-256 over the
+// schema and its version, the stage and its version, the part of the config that determines the
+// content (identity_yaml), the seed and the fingerprints of the inputs. It does not depend on when,
+// where or by which commit the artifact was made, so a regenerated input with the same meaning
+// (same config, same stage version) leaves everything downstream up to date.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +23,17 @@
 namespace mtac {
 
 struct ArtifactHeader {
+  ArtifactHeader() = default;
+  ArtifactHeader(std::string schema_, int64_t schema_version_, std::string stage_,
+                 int64_t stage_version_, std::string config_yaml_, uint64_t seed_,
+                 std::vector<std::filesystem::path> inputs_)
+      : schema(std::move(schema_)),
+        schema_version(schema_version_),
+        stage(std::move(stage_)),
+        stage_version(stage_version_),
+        config_yaml(std::move(config_yaml_)),
+        seed(seed_),
+        inputs(std::move(inputs_)) {}
   std::string schema;          // e.g. "mtac.terrain"
   int64_t schema_version = 1;  // layout version of the file
   std::string stage;           // the stage that wrote it, e.g. "terrain"
@@ -23,6 +41,10 @@ struct ArtifactHeader {
   std::string config_yaml;     // the resolved config
   uint64_t seed = 0;
   std::vector<std::filesystem::path> inputs;  // input artifacts, hashed when the header is written
+  // The part of config_yaml that determines the content (empty: all of it). Training leaves out
+  // its budget keys, so a run can be extended by resuming it.
+  std::string identity_yaml;
+  bool complete = true;  // false for the checkpoints of an unfinished training run
 };
 
 struct Provenance {
@@ -39,6 +61,12 @@ struct Provenance {
   std::vector<std::string> input_paths;
   std::vector<std::string> input_sha256;
 };
+
+// The fingerprint of an artifact with this header (its inputs must exist).
+std::string ArtifactFingerprint(const ArtifactHeader& header);
+// The fingerprint of an input: an mtac artifact's `fingerprint` attribute, otherwise (any other
+// file, such as a URDF, or an artifact from before fingerprints) the SHA-256 of its bytes.
+std::string InputFingerprint(const std::filesystem::path& path);
 
 // Writes the root attributes, hashing each input file now.
 void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header);

@@ -186,6 +186,12 @@ void LocomotionEnv::SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double ya
   r.start_yaw_rad = yaw_rad;
 }
 
+void LocomotionEnv::RestartEpisode(int i) {
+  ResetRobot(i, /*first=*/false);
+  WriteObservation(i, std::span<float>(observations_)
+                          .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
+}
+
 void LocomotionEnv::GetObservations(std::span<float> observations) const {
   std::copy(observations_.begin(), observations_.end(), observations.begin());
 }
@@ -264,6 +270,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     bool finite = true;
     for (double x : d.q) finite &= std::isfinite(x);
     for (double x : d.u) finite &= std::isfinite(x) && std::abs(x) < kMaxPlausibleSpeed;
+    r.sim_failed = !finite;
     if (!finite) {
       ++stats_.num_sim_failures;
       out.rewards[i] = 0.0f;

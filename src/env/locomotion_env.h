@@ -63,6 +63,10 @@ class LocomotionEnv final : public VecEnv {
   void SetFixedCommand(int i, const Command& command, bool track_heading = false);
   // Starts robot `i` at a given position (G) and yaw instead of a tile origin (evaluation).
   void SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double yaw_rad);
+  // Ends robot `i`'s episode now and starts a new one (its start pose and command as set), as an
+  // automatic reset would; the next GetObservations() shows its new state (train-high: a robot
+  // that reached its goal starts the next course).
+  void RestartEpisode(int i);
 
   EnvStatistics TakeStatistics();
   // The complete state of every robot and of the simulator (env_state_io.cc), so that training
@@ -73,11 +77,16 @@ class LocomotionEnv final : public VecEnv {
   const EnvConfig& config() const { return config_; }
   int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }
+  // The terrain the robots walk on; null on the plane.
+  const terrain::TerrainMap* terrain() const { return terrain_.get(); }
   double dt_s() const { return dt_s_; }
   int terrain_level(int i) const { return robots_[i].level; }
   const Command& command(int i) const { return robots_[i].command; }
   // Feet in contact (vertical force above the threshold) after the last step, (num_feet).
   const std::vector<uint8_t>& foot_contacts(int i) const { return robots_[i].foot_contact; }
+  // Whether robot `i`'s last step ended its episode because the simulated state ran away
+  // (non-finite or implausible speeds) rather than by a termination condition.
+  bool sim_failed(int i) const { return robots_[i].sim_failed; }
   // Torques (N m, DOF order) the PD law applies at the end of the last step.
   std::span<const double> torques(int i) const { return robots_[i].torque_Nm; }
 
@@ -90,6 +99,7 @@ class LocomotionEnv final : public VecEnv {
     Command command;
     bool fixed_command = false;
     bool track_heading = false;
+    bool sim_failed = false;  // the last step was a simulation failure
     bool fixed_start = false;
     Eigen::Vector3d start_p_GB_G = Eigen::Vector3d::Zero();
     double start_yaw_rad = 0.0;

@@ -2,6 +2,8 @@
 add_library(mtac_eval STATIC
   paper_results.cc
   results_table.cc
+  sweep_config.cc
+  trial_judge.cc
   wilson.cc)
 target_link_libraries(mtac_eval PUBLIC mtac_core)
 mtac_warnings(mtac_eval)

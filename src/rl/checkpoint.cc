@@ -96,7 +96,10 @@ h5::Reader OpenCheckpoint(const std::filesystem::path& path, const ActorCritic& 
 }  // namespace
 
 void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer) {
-  const Ppo& ppo = runner.ppo();
+  WriteLearnerState(runner.ppo(), runner.iteration(), writer);
+}
+
+void WriteLearnerState(const Ppo& ppo, int64_t iteration, h5::Writer& writer) {
   const ActorCritic& model = ppo.model();
   writer.WriteArray("/actor/layer_sizes", LayerSizes(model.actor()));
   writer.WriteString("/actor/activation", ActivationName(model.actor().shape().activation));
@@ -111,7 +114,7 @@ void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer) {
   writer.WriteScalar("/rng/num_action_noise_streams", static_cast<int64_t>(ppo.num_shards()));
   for (int s = 0; s < ppo.num_shards(); ++s)
     WriteRng(writer, "/rng/action_noise_" + std::to_string(s), ppo.action_noise_rng(s));
-  writer.WriteScalar("/progress/iteration", runner.iteration());
+  writer.WriteScalar("/progress/iteration", iteration);
 }
 
 void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& path,
@@ -130,7 +133,13 @@ void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner) {
 }
 
 void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner) {
-  Ppo& ppo = runner.ppo();
+  int64_t iteration = 0;
+  ReadLearnerState(reader, runner.ppo(), iteration);
+  runner.set_iteration(iteration);
+  runner.episode_stats().ResetRunning();
+}
+
+void ReadLearnerState(const h5::Reader& reader, Ppo& ppo, int64_t& iteration_out) {
   ActorCritic& model = ppo.model();
   const std::filesystem::path& path = reader.path();
   CheckNetwork(reader, "/actor", model.actor());
@@ -162,8 +171,7 @@ void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner) {
   ppo.set_learning_rate(learning_rate);
   ppo.permutation_rng() = permutation_rng;
   for (int s = 0; s < ppo.num_shards(); ++s) ppo.action_noise_rng(s) = noise[s];
-  runner.set_iteration(iteration);
-  runner.episode_stats().ResetRunning();
+  iteration_out = iteration;
 }
 
 void LoadPolicyParameters(const std::filesystem::path& path, ActorCritic& model) {

@@ -32,6 +32,10 @@ void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner);
 // network shapes first and changes nothing on failure.
 void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer);
 void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner);
+// The same for a bare learner driven without an OnPolicyRunner (train-high), with the iteration
+// counter passed explicitly.
+void WriteLearnerState(const Ppo& ppo, int64_t iteration, h5::Writer& writer);
+void ReadLearnerState(const h5::Reader& reader, Ppo& ppo, int64_t& iteration);
 void ReadPolicyParameters(const h5::Reader& reader, ActorCritic& model);
 
 // Reads only the network parameters and std of a checkpoint into `model` (for inference), with

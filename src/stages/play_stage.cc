@@ -10,8 +10,7 @@
 #include "env/locomotion_env.h"
 #include "sim/robot_model.h"
 #include "stages/gnuplot.h"
-#include "stages/policy_file.h"
-#include "stages/policy_inference.h"
+#include "stages/policy_driver.h"
 #include "stages/rollout_recorder.h"
 #include "terrain/terrain_file.h"
 
@@ -50,20 +49,18 @@ void WriteGaitDiagram(const RolloutRecorder& rec, int num_feet,
 }  // namespace
 
 PlaySummary RunPlay(const PlayOptions& o) {
-  const LoadedPolicy policy = LoadPolicy(o.policy);
-  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(policy.config.sim));
+  // A low-level policy or the MTAC controller (a high-level policy file).
+  const std::unique_ptr<PolicyDriver> driver = LoadPolicyDriver(o.policy, o.num_episodes);
+  const TrainExpertConfig& policy_config = driver->low_level_config();
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(policy_config.sim));
   std::shared_ptr<const terrain::TerrainMap> terrain;
   if (o.terrain != "plane")
     terrain = std::make_shared<const terrain::TerrainMap>(terrain::ReadTerrainFile(o.terrain));
   if (o.course >= 0 && (!terrain || o.course >= static_cast<int>(terrain->courses.size())))
     throw Error("play: --course " + std::to_string(o.course) + ": the terrain has no such course");
   const env::EnvConfig env_config =
-      env::EvaluationEnvConfig(policy.config.env, o.num_episodes, o.duration_s, o.terrain);
+      env::EvaluationEnvConfig(policy_config.env, o.num_episodes, o.duration_s, o.terrain);
   env::LocomotionEnv environment(env_config, model, terrain, o.seed, o.num_threads);
-  if (environment.observation_size() != policy.observation_size ||
-      environment.action_size() != policy.action_size)
-    throw Error(o.policy.string() +
-                ": the policy's observation/action sizes do not match its environment");
   const env::Command command{o.command[0], o.command[1], o.command[2], 0.0};
   for (int i = 0; i < o.num_episodes; ++i) {
     environment.SetFixedCommand(i, command);
@@ -77,7 +74,10 @@ PlaySummary RunPlay(const PlayOptions& o) {
   const int n = o.num_episodes;
   const int steps = static_cast<int>(std::lround(o.duration_s / environment.dt_s()));
   const int num_feet = model->num_feet();
-  PolicyInference inference(*policy.model, n);
+  for (int i = 0; i < n; ++i) driver->ResetEpisode(i);
+  const int num_experts = static_cast<int>(driver->expert_names().size());
+  std::vector<int32_t> active_expert(static_cast<size_t>(steps) * n, -1);  // (steps x n)
+  std::vector<float> expert_weights(static_cast<size_t>(steps) * n * num_experts);
   std::vector<float> obs(static_cast<size_t>(n) * environment.observation_size()),
       actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
   std::vector<uint8_t> dones(n), time_outs(n), alive(n, 1);
@@ -89,7 +89,13 @@ PlaySummary RunPlay(const PlayOptions& o) {
   long count = 0;
   environment.GetObservations(obs);
   for (int t = 0; t < steps; ++t) {
-    inference.Act(obs.data(), n, actions.data());
+    driver->Act(environment, obs, actions);
+    for (int i = 0; i < n && num_experts > 0; ++i) {
+      active_expert[static_cast<size_t>(t) * n + i] = driver->active_expert(i);
+      const auto weights = driver->expert_weights(i);
+      std::copy(weights.begin(), weights.end(),
+                expert_weights.begin() + (static_cast<size_t>(t) * n + i) * num_experts);
+    }
     environment.Step(actions, {obs, rewards, dones, time_outs});
     for (int i = 0; i < n; ++i) {
       if (!alive[i]) continue;
@@ -154,6 +160,14 @@ PlaySummary RunPlay(const PlayOptions& o) {
   w.SetAttribute("/", "joint_names", model->config.joint_names);
   w.SetAttribute("/", "foot_names", model->config.foot_links);
   recorder.Write(w, "/rollout", environment.dt_s());
+  if (num_experts > 0) {  // the MTAC controller: which expert drove each robot at each step
+    w.SetAttribute("/", "expert_names", driver->expert_names());
+    w.WriteArray("/rollout/active_expert", active_expert.data(),
+                 {static_cast<hsize_t>(steps), static_cast<hsize_t>(n)});
+    w.WriteArray(
+        "/rollout/expert_weights", expert_weights.data(),
+        {static_cast<hsize_t>(steps), static_cast<hsize_t>(n), static_cast<hsize_t>(num_experts)});
+  }
   std::vector<uint8_t> fell(n);
   for (int i = 0; i < n; ++i) fell[i] = !alive[i];
   w.WriteArray("/summary/fell", fell);
@@ -164,7 +178,7 @@ PlaySummary RunPlay(const PlayOptions& o) {
   w.Commit();
   if (o.gait_plot) {
     std::ostringstream title;
-    title << "gait of " << policy.config.name << " at v_x = " << o.command[0]
+    title << "gait of " << policy_config.name << " at v_x = " << o.command[0]
           << " m/s (episode 0), mean swing " << std::round(s.mean_swing_time_s * 1000) / 1000
           << " s";
     WriteGaitDiagram(recorder, num_feet, model->config.foot_links, environment.dt_s(), 4.0,

@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 #include "core/hdf5_file.h"
+#include "stages/high_policy_file.h"
+#include "stages/mtac_policy_driver.h"
 #include "stages/policy_file.h"
 #include "stages/policy_inference.h"
 
@@ -37,8 +39,10 @@ std::unique_ptr<PolicyDriver> LoadPolicyDriver(const std::filesystem::path& path
   }
   if (schema == kPolicySchema)
     return std::make_unique<SinglePolicyDriver>(LoadPolicy(path), num_robots);
+  if (schema == kHighPolicySchema)
+    return std::make_unique<MtacPolicyDriver>(LoadHighPolicy(path), num_robots);
   throw Error(path.string() + ": schema '" + schema + "' is not a policy (expected '" +
-              kPolicySchema + "')");
+              kPolicySchema + "' or '" + kHighPolicySchema + "')");
 }
 
 }  // namespace mtac::stages

@@ -37,6 +37,14 @@ class PolicyDriver {
   // Index into expert_names() of the expert that produced robot's last action (for `blend`, the
   // one with the largest weight); -1 for a single policy.
   virtual int active_expert(int /*robot*/) const { return -1; }
+  // The high-level outputs of robot's current decision, one per expert (argmax: confidences;
+  // blend: the same, before the softmax), and the weights the experts' actions are mixed with
+  // (argmax: one-hot); empty for a single policy.
+  virtual std::span<const float> expert_confidences(int /*robot*/) const { return {}; }
+  virtual std::span<const float> expert_weights(int /*robot*/) const { return {}; }
+  // Control steps left before robot's next high-level decision (0: it decides at the next Act);
+  // -1 for a single policy.
+  virtual int remaining_decision_steps(int /*robot*/) const { return -1; }
 };
 
 // A driver for a policy file, by its schema; errors name the file.

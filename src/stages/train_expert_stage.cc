@@ -108,18 +108,33 @@ void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
 
 }  // namespace
 
+ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
+                                 bool complete) {
+  ArtifactHeader h{kPolicySchema,
+                   kPolicySchemaVersion,
+                   "train-expert",
+                   kTrainExpertStageVersion,
+                   config_yaml,
+                   config.seed,
+                   {}};
+  h.inputs.push_back(config.sim.urdf);
+  if (config.env.terrain.file != "plane") h.inputs.push_back(config.env.terrain.file);
+  TrainExpertConfig identity = config;
+  identity.train = {};
+  h.identity_yaml = config::ToYaml(identity);
+  h.complete = complete;
+  return h;
+}
+
 TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
                                   const TrainExpertOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // Everything that can fail on bad input is loaded before training starts.
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
   std::shared_ptr<const terrain::TerrainMap> terrain;
-  std::vector<std::filesystem::path> inputs;
-  if (config.env.terrain.file != "plane") {
+  if (config.env.terrain.file != "plane")
     terrain = std::make_shared<const terrain::TerrainMap>(
         terrain::ReadTerrainFile(config.env.terrain.file));
-    inputs.push_back(config.env.terrain.file);
-  }
   std::unique_ptr<h5::Reader> resume_from;
   if (options.resume) {
     resume_from = std::make_unique<h5::Reader>(
@@ -140,10 +155,9 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
     resume_from.reset();
   }
 
-  const auto save = [&] {
+  const auto save = [&](bool complete) {
     h5::Writer w(options.out);
-    WriteProvenance(w, {kPolicySchema, kPolicySchemaVersion, "train-expert",
-                        kTrainExpertStageVersion, config_yaml, config.seed, inputs});
+    WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete));
     w.SetAttribute("/", "name", config.name);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(environment.observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
@@ -188,7 +202,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
           Clock(per_iteration * (config.train.max_iterations - runner.iteration())).c_str());
       std::fflush(stdout);
     }
-    if (last || stop || runner.iteration() % config.train.save_interval == 0) save();
+    if (last || stop || runner.iteration() % config.train.save_interval == 0) save(last);
     if (stop && !last) {
       summary.interrupted = true;
       break;

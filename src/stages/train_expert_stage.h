@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/provenance.h"
 #include "stages/train_expert_config.h"
 
 namespace mtac::stages {
@@ -27,6 +28,12 @@ struct TrainExpertSummary {
   double final_terrain_level = 0.0;
   double final_lin_vel_error_mps = 0.0;
 };
+
+// The provenance header of the policy file this config trains (inputs: the robot's URDF and the
+// terrain file). The training budget (train.*) is not part of its identity, so a finished run can
+// be extended by resuming it with a larger max_iterations.
+ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
+                                 bool complete);
 
 TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
                                   const TrainExpertOptions& options);

@@ -27,10 +27,20 @@ std::vector<double> Flatten(const Rows& rows, F get) {
 
 }  // namespace
 
+ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed) {
+  return {kTerrainSchema,
+          kTerrainSchemaVersion,
+          "terrain",
+          kTerrainStageVersion,
+          config_yaml,
+          seed,
+          {}};
+}
+
 void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,
                       const std::string& config_yaml, uint64_t seed) {
   h5::Writer w(path);
-  WriteProvenance(w, {kTerrainSchema, kTerrainSchemaVersion, "terrain", 1, config_yaml, seed, {}});
+  WriteProvenance(w, TerrainHeader(config_yaml, seed));
   w.SetAttribute("/", "layout", map.layout);
   w.SetAttribute("/", "num_rows", int64_t{map.num_rows});
   w.SetAttribute("/", "num_cols", int64_t{map.num_cols});

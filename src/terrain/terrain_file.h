@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "core/provenance.h"
 #include "terrain/heightfield.h"
 
 namespace mtac::terrain {
 
 inline constexpr const char* kTerrainSchema = "mtac.terrain";
 inline constexpr int kTerrainSchemaVersion = 1;
+inline constexpr int kTerrainStageVersion = 1;
 
 // One tile of the grid: a terrain family at a difficulty.
 struct Tile {
@@ -52,6 +54,9 @@ struct TerrainMap {
   std::vector<Tile> tiles;      // row-major: tiles[row * num_cols + col]
   std::vector<Course> courses;  // empty for curricula
 };
+
+// The provenance header of a terrain artifact made from this config (for stage skipping).
+ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed);
 
 // Writes a terrain artifact atomically (PATH.tmp, then rename), with provenance.
 void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,

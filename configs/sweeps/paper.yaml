@@ -1,0 +1,31 @@
+# The paper's comparison (Sec. IV, Tables I-III): each MTAC expert against the generalist PPO
+# baseline (legged_gym's curriculum) on 1 x 5 evaluation rows of its terrain, at 50 % and 100 %
+# difficulty and 0.75 and 1.75 m/s, by completion rate; and the integrated MTAC controller
+# against the generalist and each single expert on the test map. Protocol: docs/evaluation.md.
+# Profiles set policy_suffix (their policies are NAME_PROFILE.h5; quick's are NAME.h5).
+name: paper
+seed: 1
+policies:
+  - {name: expert, label: MTAC, file: "artifacts/policies/{terrain}{suffix}.h5"}
+  - {name: generalist, label: Generalized PPO, file: "artifacts/policies/generalist{suffix}.h5"}
+  - {name: mtac, label: MTAC (integrated), file: "artifacts/policies/high_level{suffix}.h5"}
+  - {name: bumpy_expert, label: bumpy expert alone, file: "artifacts/policies/bumpy{suffix}.h5"}
+  - {name: stairs_expert, label: stairs expert alone, file: "artifacts/policies/stairs{suffix}.h5"}
+  - {name: steps_expert, label: steps expert alone, file: "artifacts/policies/steps{suffix}.h5"}
+rows:
+  terrain_file: artifacts/terrain/eval_rows.h5
+  policies: [expert, generalist]
+  terrain_types: [stairs, bumpy, steps]
+  difficulty_scales: [0.5, 1.0]
+  velocities_mps: [0.75, 1.75]
+  num_trials: 15
+test_map:
+  terrain_file: artifacts/terrain/test_map.h5
+  policies: [mtac, generalist, bumpy_expert, stairs_expert, steps_expert]
+  velocities_mps: [1.0]
+  num_trials: 12
+trial:
+  time_budget_factor: 2.0
+  start_jitter_y_m: 0.25
+  start_jitter_yaw_rad: 0.15
+  rollout_stride_steps: 2

@@ -1,0 +1,113 @@
+#pragma once
+// The config of `mtac evaluate` (configs/sweeps/NAME.yaml, docs/evaluation.md): which policies run
+// on which evaluation rows at which difficulty scales and commanded speeds, how many trials each,
+// and the integrated test-map comparison.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+
+namespace mtac::eval {
+
+using config::Check;
+
+// A policy under test. `file` may contain "{terrain}", replaced by the terrain type of the row
+// (so "artifacts/policies/{terrain}.h5" is the expert of each terrain), and "{suffix}", replaced
+// by the sweep's policy_suffix (so one sweep file serves every training profile).
+struct SweepPolicyConfig {
+  std::string name;   // used in the results and in rows.policies / test_map.policies
+  std::string label;  // the paper's name for it in the tables, e.g. "MTAC", "Generalized PPO"
+  std::string file;
+  template <class V>
+  void Visit(V& v) {
+    v("name", name);
+    v("label", label);
+    v("file", file);
+  }
+  // The file for a terrain type and policy suffix.
+  std::string FileFor(const std::string& terrain_type, const std::string& suffix) const;
+  bool per_terrain() const { return file.find("{terrain}") != std::string::npos; }
+};
+
+// Trials on the 1 x 5 evaluation rows (paper Sec. IV.A, Tables I-III).
+struct RowSweepConfig {
+  std::string terrain_file = "artifacts/terrain/eval_rows.h5";
+  std::vector<std::string> policies = {"expert", "generalist"};
+  std::vector<std::string> terrain_types = {"stairs", "bumpy", "steps"};
+  std::vector<double> difficulty_scales = {0.5, 1.0};
+  std::vector<double> velocities_mps = {0.75, 1.75};
+  int num_trials = 15;  // per (policy, type, scale, speed); cycles through the realizations
+  template <class V>
+  void Visit(V& v) {
+    v("terrain_file", terrain_file);
+    v("policies", policies);
+    v("terrain_types", terrain_types, Check::OneOf({"stairs", "bumpy", "steps"}));
+    v("difficulty_scales", difficulty_scales, Check::Positive());
+    v("velocities_mps", velocities_mps, Check::Positive());
+    v("num_trials", num_trials, Check::NonNegative());
+  }
+};
+
+// Trials on the integrated test map (paper Sec. IV.B): every policy on the same courses.
+struct TestMapSweepConfig {
+  std::string terrain_file = "artifacts/terrain/test_map.h5";
+  std::vector<std::string> policies;  // none: no test-map trials
+  std::vector<double> velocities_mps = {1.0};
+  int num_trials = 12;  // per (policy, speed); cycles through the courses of the map
+  template <class V>
+  void Visit(V& v) {
+    v("terrain_file", terrain_file);
+    v("policies", policies);
+    v("velocities_mps", velocities_mps, Check::Positive());
+    v("num_trials", num_trials, Check::NonNegative());
+  }
+};
+
+// How one trial runs.
+struct TrialConfig {
+  // Time limit = time_budget_factor x (finish x - start x) / commanded speed.
+  double time_budget_factor = 2.0;
+  double start_jitter_y_m = 0.25;     // uniform lateral offset of the start
+  double start_jitter_yaw_rad = 0.0;  // uniform initial yaw; the heading command stays 0 (+x)
+  // Gain of the heading controller that keeps the robot facing +x: yaw-rate command
+  // clip(gain * wrap(0 - yaw), +-1 rad/s), as legged_gym's heading mode; 0 = the policy's own.
+  double heading_gain = 0.0;
+  int rollout_stride_steps = 2;  // one rollout sample every this many control steps
+  template <class V>
+  void Visit(V& v) {
+    v("time_budget_factor", time_budget_factor, Check::Positive());
+    v("start_jitter_y_m", start_jitter_y_m, Check::NonNegative());
+    v("start_jitter_yaw_rad", start_jitter_yaw_rad, Check::NonNegative());
+    v("heading_gain", heading_gain, Check::NonNegative());
+    v("rollout_stride_steps", rollout_stride_steps, Check::Positive());
+  }
+};
+
+struct SweepConfig {
+  std::string name = "sweep";
+  uint64_t seed = 1;
+  std::string policy_suffix;  // replaces {suffix} in policy files, e.g. _paper
+  std::vector<SweepPolicyConfig> policies;
+  RowSweepConfig rows;
+  TestMapSweepConfig test_map;
+  TrialConfig trial;
+  template <class V>
+  void Visit(V& v) {
+    v("name", name);
+    v("seed", seed);
+    v("policy_suffix", policy_suffix);
+    v("policies", policies);
+    v("rows", rows);
+    v("test_map", test_map);
+    v("trial", trial);
+  }
+  // Names in rows.policies / test_map.policies exist and are unique; no "{terrain}" policy on the
+  // test map; the terrain types are those of the evaluation rows.
+  std::string Validate() const;
+  // Index into `policies` of a name, or -1.
+  int FindPolicy(const std::string& name) const;
+};
+
+}  // namespace mtac::eval

@@ -1,0 +1,163 @@
+// mtac evaluate on tiny policies and smoke-sized evaluation rows: the per-trial table and the
+// rollouts it writes, independence from the thread count, and bad sweeps failing before any trial.
+
+#include "stages/evaluate_stage.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/hdf5_file.h"
+#include "stages/terrain_stage.h"
+#include "stages/train_expert_stage.h"
+#include "test_util.h"
+
+using namespace mtac::stages;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A one-iteration policy (it does not walk; the test is about the bookkeeping).
+void TrainTinyPolicy(const fs::path& out, const std::string& name) {
+  TrainExpertConfig c = mtac::config::LoadFromText<TrainExpertConfig>(
+      "name: " + name + "\nsim: {urdf: " + std::string(MTAC_SOURCE_DIR) +
+          "/configs/robots/anymal_c.urdf}\nenv: {num_envs: 2, terrain: {file: plane, curriculum: "
+          "false}}\n"
+          "ppo: {num_steps_per_env: 4, num_mini_batches: 1, actor_hidden_dims: [8], "
+          "critic_hidden_dims: [8]}\n"
+          "train: {max_iterations: 1}\n",
+      name + ".yaml");
+  TrainExpertOptions train;
+  train.out = out;
+  train.quiet = true;
+  RunTrainExpert(c, mtac::config::ToYaml(c), train);
+}
+
+struct Fixture {
+  mtac::testing::TempDir dir{"evaluate"};
+  Fixture() {
+    const fs::path src = MTAC_SOURCE_DIR;
+    const auto rows =
+        mtac::config::Load<mtac::terrain::TerrainConfig>({src / "configs/terrain/eval_rows.yaml",
+                                                          src / "configs/profiles/smoke.yaml",
+                                                          "terrain",
+                                                          {}});
+    RunTerrainStage(rows, mtac::config::ToYaml(rows), dir / "rows.h5", std::nullopt);
+    TrainTinyPolicy(dir / "stairs.h5", "stairs");
+    TrainTinyPolicy(dir / "bumpy.h5", "bumpy");
+    TrainTinyPolicy(dir / "generalist.h5", "generalist");
+  }
+  mtac::eval::SweepConfig Sweep() const {
+    return mtac::config::LoadFromText<mtac::eval::SweepConfig>(
+        "name: tiny\nseed: 3\npolicies:\n"
+        "  - {name: expert, label: MTAC, file: '" +
+            (dir / "{terrain}.h5").string() +
+            "'}\n"
+            "  - {name: generalist, label: Generalized PPO, file: '" +
+            (dir / "generalist.h5").string() +
+            "'}\n"
+            "rows: {terrain_file: '" +
+            (dir / "rows.h5").string() +
+            "', policies: [expert, generalist], terrain_types: [stairs, bumpy], "
+            "difficulty_scales: [0.5, 1.0], velocities_mps: [1.0], num_trials: 2}\n"
+            "trial: {time_budget_factor: 0.05, rollout_stride_steps: 3}\n",
+        "tiny_sweep.yaml");
+  }
+};
+
+}  // namespace
+
+TEST_CASE("evaluate writes one row per trial and each trial's rollout", "[stages][evaluate]") {
+  Fixture f;
+  const auto sweep = f.Sweep();
+  EvaluateOptions o;
+  o.out = f.dir / "eval.h5";
+  o.quiet = true;
+  const EvaluateSummary s = RunEvaluate(sweep, mtac::config::ToYaml(sweep), o);
+  // 2 policies x 2 types x 2 scales x 1 speed x 2 trials.
+  REQUIRE(s.num_trials == 16);
+  const auto r = mtac::h5::Reader::OpenArtifact(o.out, kEvaluationSchema, 1);
+  CHECK(r.ReadStrings("/policies/label") == std::vector<std::string>{"MTAC", "Generalized PPO"});
+  const auto policy = r.ReadArray<int32_t>("/trials/policy").data;
+  const auto type = r.ReadStrings("/trials/terrain_type");
+  const auto file = r.ReadStrings("/trials/policy_file");
+  const auto outcome = r.ReadStrings("/trials/outcome");
+  const auto success = r.ReadArray<uint8_t>("/trials/success").data;
+  const auto finish = r.ReadArray<double>("/trials/time_to_finish_s").data;
+  const auto duration = r.ReadArray<double>("/trials/duration_s").data;
+  const auto offset = r.ReadArray<int64_t>("/trials/rollout_offset").data;
+  const auto length = r.ReadArray<int64_t>("/trials/rollout_length").data;
+  const auto y0 = r.ReadArray<double>("/trials/start_y_offset_m").data;
+  REQUIRE(policy.size() == 16);
+  for (int i = 0; i < 16; ++i) {
+    // Plan order: policy, type, scale, speed, trial; the expert file follows the terrain type.
+    CHECK(policy[i] == i / 8);
+    CHECK(type[i] == (i % 8 < 4 ? "stairs" : "bumpy"));
+    if (policy[i] == 0) CHECK(fs::path(file[i]).filename() == type[i] + ".h5");
+    CHECK(success[i] == (outcome[i] == "finished"));
+    CHECK(std::isnan(finish[i]) == !success[i]);
+    CHECK(length[i] >= 1);
+    CHECK(length[i] <= static_cast<int64_t>(std::ceil(duration[i] / 0.02 / 3.0)) + 1);
+    if (i > 0) CHECK(offset[i] == offset[i - 1] + length[i - 1]);
+    // Both policies face the same starts.
+    if (i < 8) CHECK(y0[i] == y0[i + 8]);
+  }
+  const auto t = r.ReadArray<float>("/rollouts/t_s");
+  CHECK(static_cast<int64_t>(t.size()) == offset[15] + length[15]);
+  CHECK(r.ReadArray<float>("/rollouts/joint_pos_rad").dims == std::vector<hsize_t>{t.size(), 12});
+  CHECK(r.ReadArray<uint8_t>("/rollouts/foot_contact").dims == std::vector<hsize_t>{t.size(), 4});
+  CHECK(r.ReadArray<int8_t>("/rollouts/active_expert").data[0] == -1);
+  CHECK(r.GetDoubleAttribute("/rollouts", "dt_s") == Approx(0.06));
+  // The first rollout sample is one step into the trial, at the course start.
+  CHECK(t.data[0] == Approx(0.02f));
+}
+
+TEST_CASE("evaluate results do not depend on the thread count", "[stages][evaluate]") {
+  Fixture f;
+  const auto sweep = f.Sweep();
+  EvaluateOptions o;
+  o.quiet = true;
+  o.num_threads = 1;
+  o.out = f.dir / "one.h5";
+  RunEvaluate(sweep, "", o);
+  o.num_threads = 2;
+  o.out = f.dir / "two.h5";
+  RunEvaluate(sweep, "", o);
+  const mtac::h5::Reader a(f.dir / "one.h5"), b(f.dir / "two.h5");
+  CHECK(a.ReadArray<double>("/trials/distance_m").data ==
+        b.ReadArray<double>("/trials/distance_m").data);
+  CHECK(a.ReadArray<float>("/rollouts/joint_pos_rad").data ==
+        b.ReadArray<float>("/rollouts/joint_pos_rad").data);
+}
+
+TEST_CASE("a sweep naming a missing policy or terrain fails before any trial",
+          "[stages][evaluate]") {
+  Fixture f;
+  EvaluateOptions o;
+  o.quiet = true;
+  o.out = f.dir / "bad.h5";
+  auto sweep = f.Sweep();
+  sweep.rows.terrain_types.push_back("steps");  // no steps.h5 expert
+  CHECK_THROWS_WITH(RunEvaluate(sweep, "", o),
+                    Catch::Contains("steps.h5 does not exist") && Catch::Contains("policies.file"));
+  sweep = f.Sweep();
+  sweep.rows.terrain_file = (f.dir / "missing_rows.h5").string();
+  CHECK_THROWS_WITH(RunEvaluate(sweep, "", o), Catch::Contains("missing_rows.h5"));
+  sweep = f.Sweep();
+  sweep.rows.difficulty_scales = {0.7};
+  CHECK_THROWS_WITH(
+      RunEvaluate(sweep, "", o),
+      Catch::Contains("no evaluation course of type 'stairs' at difficulty scale 0.7"));
+  CHECK_FALSE(fs::exists(o.out));
+}
+
+TEST_CASE("sweep configs reject unknown policy names", "[stages][evaluate]") {
+  CHECK_THROWS_WITH(mtac::config::LoadFromText<mtac::eval::SweepConfig>(
+                        "policies: [{name: a, file: a.h5}]\nrows: {policies: [a, b]}\n", "s.yaml"),
+                    Catch::Contains("rows.policies[1]: 'b' is not one of the names in 'policies'"));
+  CHECK_THROWS_WITH(mtac::config::LoadFromText<mtac::eval::SweepConfig>(
+                        "policies: [{name: e, file: '{terrain}.h5'}]\nrows: {policies: [e]}\n"
+                        "test_map: {policies: [e]}\n",
+                        "s.yaml"),
+                    Catch::Contains("test_map.policies[0]: 'e' has a per-terrain file"));
+}

@@ -1,0 +1,305 @@
+// The MTAC controller and train-high: the hold of a decision for exactly d control steps, argmax
+// and blend against the experts' own actions, clear errors for missing or incompatible experts,
+// resume equal to an uninterrupted run bit for bit, play with a high-level policy, and on a smoke
+// setting (a walking expert against a barely trained one on flat ground) a selector that learns to
+// prefer the walker.
+
+#include "stages/train_high_stage.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "env/evaluation_config.h"
+#include "sim/robot_model.h"
+#include "stages/expert_set.h"
+#include "stages/high_policy_file.h"
+#include "stages/mtac_controller.h"
+#include "stages/play_stage.h"
+#include "stages/policy_driver.h"
+#include "stages/policy_file.h"
+#include "stages/policy_inference.h"
+#include "stages/train_expert_stage.h"
+#include "test_util.h"
+
+using namespace mtac::stages;
+
+namespace {
+
+TrainExpertConfig TinyExpert(const std::string& name, uint64_t seed) {
+  TrainExpertConfig c = mtac::config::LoadFromText<TrainExpertConfig>(R"(
+seed: 3
+sim: {urdf: )" + std::string(MTAC_SOURCE_DIR) + R"(/configs/robots/anymal_c.urdf}
+env:
+  num_envs: 4
+  episode_length_s: 0.3
+  terrain: {file: plane, curriculum: false}
+ppo:
+  num_steps_per_env: 4
+  num_mini_batches: 2
+  actor_hidden_dims: [16]
+  critic_hidden_dims: [16]
+train: {max_iterations: 1, save_interval: 1}
+)",
+                                                                      "tiny_expert.yaml");
+  c.name = name;
+  c.seed = seed;
+  return c;
+}
+
+std::filesystem::path Train(const TrainExpertConfig& c, const std::filesystem::path& out) {
+  TrainExpertOptions o;
+  o.out = out;
+  o.quiet = true;
+  RunTrainExpert(c, mtac::config::ToYaml(c), o);
+  return out;
+}
+
+// Tiny experts written once per test run.
+struct TinyExperts {
+  mtac::testing::TempDir dir{"train_high_experts"};
+  std::filesystem::path a, b, wide, other_sim;
+  TinyExperts() {
+    a = Train(TinyExpert("a", 3), dir / "a.h5");
+    b = Train(TinyExpert("b", 4), dir / "b.h5");
+    TrainExpertConfig wide_config = TinyExpert("wide", 5);
+    wide_config.env.observations.measure_heights = true;  // 48 + 187 observations
+    wide = Train(wide_config, dir / "wide.h5");
+    TrainExpertConfig other = TinyExpert("other", 6);
+    other.sim.dt_s = 0.004;  // another simulator setting
+    other.sim.decimation = 5;
+    other_sim = Train(other, dir / "other_sim.h5");
+  }
+};
+
+const TinyExperts& Experts() {
+  static const TinyExperts experts;
+  return experts;
+}
+
+TrainHighConfig TinyHigh(const std::vector<std::filesystem::path>& experts, int iterations) {
+  std::string list;
+  for (const auto& e : experts) list += (list.empty() ? "" : ", ") + e.string();
+  TrainHighConfig c = mtac::config::LoadFromText<TrainHighConfig>("experts: [" + list + "]" + R"(
+seed: 7
+controller: {d_min_s: 0.04, d_max_s: 0.12}
+episodes:
+  episode_length_s: 0.5
+  goal_distance_m: 0.5
+  terrain_files: [plane]
+  num_envs_per_terrain: 4
+ppo:
+  num_steps_per_env: 3
+  num_mini_batches: 2
+  actor_hidden_dims: [8]
+  critic_hidden_dims: [8]
+train: {save_interval: 1}
+)",
+                                                                  "tiny_high.yaml");
+  c.train.max_iterations = iterations;
+  return c;
+}
+
+TrainHighSummary TrainHigh(const TrainHighConfig& c, const std::filesystem::path& out, bool resume,
+                           int threads = 2) {
+  TrainHighOptions o;
+  o.out = out;
+  o.resume = resume;
+  o.quiet = true;
+  o.num_threads = threads;
+  return RunTrainHigh(c, mtac::config::ToYaml(c), o);
+}
+
+template <class T>
+std::vector<T> Read(const std::filesystem::path& path, const std::string& name) {
+  return mtac::h5::Reader(path).ReadArray<T>(name).data;
+}
+
+// A plane environment for the experts' observation layout.
+struct PlaneEnv {
+  std::shared_ptr<const mtac::sim::RobotModel> model;
+  std::unique_ptr<mtac::env::LocomotionEnv> env;
+  PlaneEnv(const ExpertSet& experts, int n) {
+    model = std::make_shared<const mtac::sim::RobotModel>(
+        mtac::sim::LoadRobotModel(experts.low_level_config().sim));
+    env = std::make_unique<mtac::env::LocomotionEnv>(
+        mtac::env::EvaluationEnvConfig(experts.low_level_config().env, n, 5.0, "plane"), model,
+        nullptr, 1, 1);
+    env->Reset();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("The controller holds the chosen expert for exactly d control steps, then re-decides",
+          "[stages][train_high][controller]") {
+  auto experts = std::make_shared<const ExpertSet>(LoadExperts({Experts().a, Experts().b}));
+  PlaneEnv plane(*experts, 2);
+  mtac::hrl::ControllerConfig config;  // argmax
+  config.d_min_s = 0.1;                // 5 control steps of 20 ms, no duration output
+  config.d_max_s = 0.1;
+  MtacController controller(experts, config, 2, 0.02);
+  REQUIRE(controller.high_action_size() == 2);
+  REQUIRE(controller.high_observation_size() == 36);
+  std::vector<float> obs(2 * 48), actions(2 * 12), rewards(2), expected(12);
+  std::vector<uint8_t> dones(2), time_outs(2);
+  PolicyInference a(*experts->policies[0].model, 1), b(*experts->policies[1].model, 1);
+  int decisions = 0;
+  for (int t = 0; t < 12; ++t) {
+    plane.env->GetObservations(obs);
+    const std::vector<int> due = controller.FindDueRobots(*plane.env, obs);
+    // Decisions at steps 0, 5 and 10 only, for both robots.
+    CHECK(due.size() == (t % 5 == 0 ? 2u : 0u));
+    if (!due.empty()) {
+      ++decisions;
+      const float prefer_b[] = {0.2f, 0.9f}, prefer_a[] = {0.9f, 0.2f};
+      controller.Decide(0, prefer_b);
+      controller.Decide(1, prefer_a);
+      CHECK(controller.decision(0).expert == 1);
+      CHECK(controller.decision(1).expert == 0);
+    }
+    controller.ComputeActions(obs, actions);
+    // argmax: robot 0's joint actions are expert b's, robot 1's expert a's, exactly.
+    b.Act(obs.data(), 1, expected.data());
+    CHECK(std::vector<float>(actions.begin(), actions.begin() + 12) == expected);
+    a.Act(obs.data() + 48, 1, expected.data());
+    CHECK(std::vector<float>(actions.begin() + 12, actions.end()) == expected);
+    CHECK(controller.clock(0).remaining_steps() == 4 - t % 5);
+    plane.env->Step(actions, {obs, rewards, dones, time_outs});
+  }
+  CHECK(decisions == 3);
+}
+
+TEST_CASE("blend with one-hot weights equals that expert", "[stages][train_high][controller]") {
+  auto experts = std::make_shared<const ExpertSet>(LoadExperts({Experts().a, Experts().b}));
+  PlaneEnv plane(*experts, 1);
+  mtac::hrl::ControllerConfig config;
+  config.selector = "blend";
+  MtacController controller(experts, config, 1, 0.02);
+  std::vector<float> obs(48), actions(12), expected(12);
+  plane.env->GetObservations(obs);
+  REQUIRE(controller.FindDueRobots(*plane.env, obs).size() == 1);
+  const float one_hot_b[] = {-100.0f, 100.0f, 0.0f};  // softmax weights exactly (0, 1)
+  controller.Decide(0, one_hot_b);
+  CHECK(controller.decision(0).weights == std::vector<float>{0.0f, 1.0f});
+  controller.ComputeActions(obs, actions);
+  PolicyInference(*experts->policies[1].model, 1).Act(obs.data(), 1, expected.data());
+  CHECK(actions == expected);
+}
+
+TEST_CASE("Missing or incompatible experts fail before training starts",
+          "[stages][train_high][errors]") {
+  mtac::testing::TempDir dir("train_high_errors");
+  const auto out = dir / "high.h5";
+  const auto& e = Experts();
+  CHECK_THROWS_WITH(TrainHigh(TinyHigh({e.a, dir / "missing.h5"}, 1), out, false),
+                    Catch::Contains("missing.h5") && Catch::Contains("not found"));
+  CHECK_THROWS_WITH(TrainHigh(TinyHigh({e.a, e.wide}, 1), out, false),
+                    Catch::Contains(e.wide.string()) && Catch::Contains("observation size 235"));
+  CHECK_THROWS_WITH(
+      TrainHigh(TinyHigh({e.a, e.other_sim}, 1), out, false),
+      Catch::Contains(e.other_sim.string()) && Catch::Contains("different robot or simulator"));
+  CHECK_THROWS_WITH(LoadExperts({e.a}), Catch::Contains("at least two"));
+  CHECK(!std::filesystem::exists(out));
+  CHECK(!std::filesystem::exists(dir / "high.h5.tmp"));
+}
+
+TEST_CASE("train-high resumed after k iterations equals the uninterrupted run bit for bit",
+          "[stages][train_high][resume]") {
+  mtac::testing::TempDir dir("train_high_resume");
+  const auto& e = Experts();
+  const auto straight = dir / "straight.h5";
+  const auto resumed = dir / "resumed.h5";
+  TrainHigh(TinyHigh({e.a, e.b}, 3), straight, false, /*threads=*/1);
+  TrainHigh(TinyHigh({e.a, e.b}, 2), resumed, false, /*threads=*/2);
+  const TrainHighSummary s = TrainHigh(TinyHigh({e.a, e.b}, 3), resumed, true, /*threads=*/2);
+  CHECK(s.iterations_done == 3);
+  for (const char* name : {"/actor/layer_0/weight", "/actor/layer_1/bias", "/critic/layer_0/weight",
+                           "/policy/std", "/optimizer/exp_avg/actor/layer_0/weight"})
+    CHECK(Read<float>(straight, name) == Read<float>(resumed, name));
+  for (const char* name :
+       {"/log/mean_return", "/log/expert_share_a", "/log/mean_duration_s", "/log/episodes"})
+    CHECK(Read<double>(straight, name) == Read<double>(resumed, name));
+  CHECK(Read<double>(straight, "/log/iteration") == std::vector<double>{1, 2, 3});
+  // Another config cannot resume.
+  TrainHighConfig other = TinyHigh({e.a, e.b}, 4);
+  other.reward.fall = 1.0;
+  CHECK_THROWS_WITH(TrainHigh(other, resumed, true), Catch::Contains("cannot resume"));
+  // The artifact: schema, expert files as provenance inputs with their hashes.
+  const auto p = mtac::ReadProvenance(mtac::h5::Reader(straight));
+  CHECK(p.schema == "mtac.high_policy");
+  CHECK(p.stage == "train-high");
+  REQUIRE(p.input_paths.size() == 2);
+  CHECK(p.input_paths[0] == e.a.string());
+  CHECK(p.input_sha256[1].size() == 64);
+  CHECK(std::filesystem::exists(dir / "straight_log.csv"));
+}
+
+TEST_CASE("A high-level policy drives evaluate and play through PolicyDriver",
+          "[stages][train_high][driver]") {
+  mtac::testing::TempDir dir("train_high_driver");
+  const auto& e = Experts();
+  const auto high = dir / "high.h5";
+  TrainHigh(TinyHigh({e.a, e.b}, 1), high, false);
+  auto driver = LoadPolicyDriver(high, 3);
+  CHECK(driver->expert_names() == std::vector<std::string>{"a", "b"});
+  CHECK(driver->low_level_config().name == "a");
+  PlaneEnv plane(*LoadHighPolicy(high).experts, 3);
+  std::vector<float> obs(3 * 48), actions(3 * 12);
+  plane.env->GetObservations(obs);
+  for (int i = 0; i < 3; ++i) driver->ResetEpisode(i);
+  driver->Act(*plane.env, obs, actions);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(driver->active_expert(i) >= 0);
+    CHECK(driver->expert_weights(i).size() == 2);
+    CHECK(driver->remaining_decision_steps(i) >= 1);
+  }
+  PlayOptions o;
+  o.policy = high;
+  o.duration_s = 0.2;
+  o.num_episodes = 2;
+  o.out = dir / "play.h5";
+  o.num_threads = 1;
+  RunPlay(o);
+  const auto active = mtac::h5::Reader(o.out).ReadArray<int32_t>("/rollout/active_expert");
+  CHECK(active.dims == std::vector<hsize_t>{10, 2});
+  for (int32_t k : active.data) CHECK((k == 0 || k == 1));
+}
+
+TEST_CASE("On flat ground the selector learns to prefer the walking expert",
+          "[stages][train_high][learning]") {
+  // The committed flat-ground walker (artifacts/policies/flat.h5) against a barely trained
+  // expert of the same robot and observation layout; both paths are relative to the source
+  // tree, as the policies' configs are.
+  mtac::testing::TempDir dir("train_high_learning");
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(MTAC_SOURCE_DIR);
+  const std::filesystem::path walker = "artifacts/policies/flat.h5";
+  REQUIRE(std::filesystem::exists(walker));
+  TrainExpertConfig weak = LoadPolicy(walker).config;
+  weak.name = "weak";
+  weak.env.num_envs = 4;
+  weak.ppo.num_steps_per_env = 4;
+  weak.ppo.num_mini_batches = 2;
+  weak.ppo.actor_hidden_dims = {16};
+  weak.ppo.critic_hidden_dims = {16};
+  weak.train.max_iterations = 1;
+  const auto weak_path = Train(weak, dir / "weak.h5");
+  TrainHighConfig c = TinyHigh({walker, weak_path}, 12);
+  c.controller.d_min_s = 0.4;  // fixed duration: the choice alone is learned
+  c.controller.d_max_s = 0.4;
+  c.episodes.episode_length_s = 6.0;
+  c.episodes.goal_distance_m = 100.0;
+  c.episodes.command_speeds_mps = {1.0};
+  c.episodes.num_envs_per_terrain = 16;
+  c.ppo.num_steps_per_env = 4;
+  c.ppo.learning_rate = 3e-3;
+  c.ppo.schedule = "fixed";
+  const auto out = dir / "high.h5";
+  TrainHigh(c, out, false);
+  std::filesystem::current_path(cwd);
+  const auto share = Read<double>(out, "/log/expert_share_flat");
+  INFO("share of the walker per iteration: " << ::Catch::Detail::stringify(share));
+  CHECK(share.front() < 0.7);
+  CHECK(share.back() > 0.85);
+}
