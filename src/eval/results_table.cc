@@ -35,19 +35,29 @@ void AppendCsvRecord(std::string& out, const std::vector<std::string>& cells) {
     out += "\"\"\n";
     return;
   }
-  for (size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + CsvField(cells[i]);
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) out += ',';
+    out += CsvField(cells[i]);
+  }
   out += "\n";
 }
 
 void AppendMarkdownRow(std::string& out, const std::vector<std::string>& cells) {
   out += "|";
-  for (const auto& cell : cells) out += " " + EscapeMarkdownCell(cell) + " |";
+  for (const auto& cell : cells) {
+    out += ' ';
+    out += EscapeMarkdownCell(cell);
+    out += " |";
+  }
   out += "\n";
 }
 
 void AppendLatexRow(std::string& out, const std::vector<std::string>& cells) {
   out += " ";
-  for (size_t i = 0; i < cells.size(); ++i) out += (i ? " & " : "") + EscapeLatex(cells[i]);
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) out += " & ";
+    out += EscapeLatex(cells[i]);
+  }
   out += " \\\\ \\hline\n";
 }
 
