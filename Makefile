@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 MTAC := $(BUILD_DIR)/mtac
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test all-experiments terrain experts flat clean format
+.PHONY: all deps configure build test all-experiments smoke-chain clean format
 
 all: build
 
@@ -26,47 +26,81 @@ build: deps configure
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory smoke-chain
 
 # ---- The pipeline -----------------------------------------------------------------------------
-# Stage 1: terrain. Every config in configs/terrain/ becomes artifacts/terrain/NAME.h5 plus a
-# shaded top view reports/terrain/NAME.png.
-TERRAIN_CONFIGS := $(wildcard configs/terrain/*.yaml)
-TERRAIN_FILES := $(patsubst configs/terrain/%.yaml,artifacts/terrain/%.h5,$(TERRAIN_CONFIGS))
-
-terrain: build
-	@$(MAKE) --no-print-directory $(TERRAIN_FILES)
-
-artifacts/terrain/%.h5: configs/terrain/%.yaml $(MTAC)
-	$(MTAC) terrain --config $< --out $@ --picture reports/terrain/$*.png
-
-# Stage 2: train-expert. Each expert trains on its own curriculum; the generalist on the mixed
-# one. Independent of each other, so `make -j2 experts` trains two at once (one thread each).
-# An existing policy file is kept (delete it to retrain); stage skipping by recorded config is
-# still to come.
+#   terrain -> experts + generalist (independent; `make -j2` trains two at once) -> high-level
+#   -> evaluate -> report
+# Every stage is a target of its own and always asks mtac, which skips a stage whose output
+# exists, is complete and was made from the same config, inputs and stage version ("up to date"),
+# resumes an unfinished training run of the same config, and otherwise runs the stage. Changing a
+# YAML key therefore re-runs that stage and what depends on it, and nothing else.
+#   PROFILE=smoke|quick|paper  budgets (configs/profiles/); quick's files are NAME.h5, the others'
+#                              NAME_PROFILE.h5 (the committed policies are quick's)
+#   FORCE=1                    run every stage again from scratch
 PROFILE ?= quick
+FORCE ?=
+STAGE_FLAGS := $(if $(FORCE),--force,)
+SUFFIX := $(if $(filter quick,$(PROFILE)),,_$(PROFILE))
 EXPERTS := bumpy stairs steps generalist
+TERRAINS := bumpy stairs steps generalist eval_rows test_map
 POLICY_DIR := artifacts/policies
-ifeq ($(PROFILE),quick)
-POLICY_SUFFIX :=
-else
-POLICY_SUFFIX := _$(PROFILE)
-endif
-POLICY_FILES := $(patsubst %,$(POLICY_DIR)/%$(POLICY_SUFFIX).h5,$(EXPERTS))
+SWEEP ?= paper
+EVAL_FILE := artifacts/eval/$(SWEEP)$(SUFFIX).h5
+REPORT_DIR := reports/$(SWEEP)$(SUFFIX)
+# Two trainings at once under -j2 share the cores: one thread each.
 TRAIN_THREADS ?= $(if $(filter -j%,$(MAKEFLAGS)),1,$(JOBS))
+comma := ,
+HIGH_LEVEL_EXPERTS := [$(subst $() ,$(comma) ,$(patsubst %,$(POLICY_DIR)/%$(SUFFIX).h5,bumpy stairs steps))]
 
-experts: terrain
-	@$(MAKE) --no-print-directory $(POLICY_FILES)
+.PHONY: terrain experts $(addprefix expert-,$(EXPERTS)) high-level evaluate report flat
 
-$(POLICY_DIR)/%$(POLICY_SUFFIX).h5: | configs/experts/%.yaml configs/profiles/$(PROFILE).yaml artifacts/terrain/%.h5
-	$(MTAC) train-expert --config configs/experts/$*.yaml --profile $(PROFILE) --out $@ --threads $(TRAIN_THREADS)
+# Stage 1: terrain. Every config in configs/terrain/ becomes artifacts/terrain/NAME.h5 plus a
+# shaded top view reports/terrain/NAME.png (full size in every profile).
+terrain: build
+	@for t in $(TERRAINS); do \
+	  $(MTAC) terrain --config configs/terrain/$$t.yaml --out artifacts/terrain/$$t.h5 \
+	    --picture reports/terrain/$$t.png $(STAGE_FLAGS) || exit 1; \
+	done
+
+# Stage 2: train-expert, each expert on its own curriculum, the generalist on the mixed one.
+experts: $(addprefix expert-,$(EXPERTS))
+
+expert-%: terrain
+	$(MTAC) train-expert --config configs/experts/$*.yaml --profile $(PROFILE) \
+	  --out $(POLICY_DIR)/$*$(SUFFIX).h5 --threads $(TRAIN_THREADS) $(STAGE_FLAGS)
+
+# Stage 3: train-high, the MTAC controller over the three frozen experts.
+high-level: expert-bumpy expert-stairs expert-steps
+	$(MTAC) train-high --config configs/high_level.yaml --profile $(PROFILE) \
+	  --set "experts=$(HIGH_LEVEL_EXPERTS)" --out $(POLICY_DIR)/high_level$(SUFFIX).h5 \
+	  --threads $(JOBS) $(STAGE_FLAGS)
+
+# Stage 4: evaluate, the sweep of configs/sweeps/$(SWEEP).yaml (rows and test map).
+evaluate: high-level expert-generalist
+	$(MTAC) evaluate --config configs/sweeps/$(SWEEP).yaml --profile $(PROFILE) \
+	  --out $(EVAL_FILE) --threads $(JOBS) $(STAGE_FLAGS)
+
+# Stage 5: report, tables beside the paper's numbers and plots, in $(REPORT_DIR)/.
+report: evaluate
+	$(MTAC) report --in $(EVAL_FILE) --out $(REPORT_DIR) $(STAGE_FLAGS)
+
+all-experiments: build
+	@$(MAKE) --no-print-directory report
+
+# Named experiments (experiments/NAME/experiment.mk): each binds configs, a profile and a sweep
+# to a target of its own.
+include $(wildcard experiments/*/experiment.mk)
 
 # The flat-ground walking milestone (not part of the paper's tables).
 flat: build
-	$(MTAC) train-expert --config configs/experts/flat.yaml --profile $(PROFILE) --out $(POLICY_DIR)/flat$(POLICY_SUFFIX).h5
+	$(MTAC) train-expert --config configs/experts/flat.yaml --profile $(PROFILE) \
+	  --out $(POLICY_DIR)/flat$(SUFFIX).h5 $(STAGE_FLAGS)
 
-all-experiments: build
-	@$(MAKE) --no-print-directory terrain
-	@$(MAKE) --no-print-directory experts
+# The whole chain at the smoke profile (seconds per stage), checked for every expected output.
+smoke-chain: build
+	@$(MAKE) --no-print-directory all-experiments PROFILE=smoke
+	@scripts/check_report.sh reports/$(SWEEP)_smoke
 
 format:
 	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc' 'tests/*.h')

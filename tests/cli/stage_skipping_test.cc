@@ -1,0 +1,112 @@
+// Stage skipping end to end through the CLI: a second run of terrain -> train-expert -> evaluate
+// is a no-op; regenerating an input with the same meaning keeps everything downstream up to date;
+// changing one YAML key re-runs exactly that stage and the stages downstream of it.
+
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <string>
+
+#include "test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Pipeline {
+  mtac::testing::TempDir dir{"cli_stage_skipping"};
+  Pipeline() {
+    fs::create_directory_symlink(fs::path(MTAC_SOURCE_DIR) / "configs", dir / "configs");
+    mtac::testing::WriteText(dir / "terrain.yaml",
+                             "seed: 2\nlayout: curriculum\ncurriculum: {num_rows: 2, num_cols: 2}\n"
+                             "raster: {border_size_m: 1}\n");
+    mtac::testing::WriteText(dir / "rows.yaml",
+                             "seed: 3\nlayout: eval_rows\nraster: {border_size_m: 3}\n"
+                             "eval_rows: {num_sections: 1, num_realizations: 1}\n");
+    mtac::testing::WriteText(dir / "expert.yaml",
+                             "name: tiny\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
+    mtac::testing::WriteText(
+        dir / "sweep.yaml",
+        "name: tiny\npolicies: [{name: p, label: P, file: artifacts/policies/tiny.h5}]\n"
+        "rows: {terrain_file: artifacts/terrain/rows.h5, policies: [p], terrain_types: [bumpy],\n"
+        "       difficulty_scales: [1.0], velocities_mps: [1.0], num_trials: 1}\n"
+        "trial: {time_budget_factor: 0.05}\n");
+  }
+  // Runs one stage command in the pipeline folder; returns its stdout (fails the test on error).
+  std::string Run(const std::string& args) const {
+    const std::string command = "cd " + dir.path().string() + " && " + MTAC_BINARY + " " + args +
+                                " >" + (dir / "stdout").string() + " 2>" +
+                                (dir / "stderr").string();
+    const int status = std::system(command.c_str());
+    INFO(args << "\n" << mtac::testing::ReadText(dir / "stderr"));
+    REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+    return mtac::testing::ReadText(dir / "stdout");
+  }
+  std::string Terrain(const std::string& extra = "") const {
+    return Run("terrain --config terrain.yaml --out artifacts/terrain/t.h5 --no-picture " + extra);
+  }
+  std::string Rows() const {
+    return Run("terrain --config rows.yaml --out artifacts/terrain/rows.h5 --no-picture");
+  }
+  std::string Train(const std::string& extra = "") const {
+    return Run("train-expert --config expert.yaml --profile smoke --quiet " + extra);
+  }
+  std::string Evaluate() const {
+    return Run("evaluate --config sweep.yaml --out artifacts/eval/tiny.h5 --quiet");
+  }
+};
+
+bool UpToDate(const std::string& out) { return out.find("is up to date") != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a second run of the chain is a no-op", "[cli][skipping]") {
+  Pipeline p;
+  CHECK_FALSE(UpToDate(p.Terrain()));
+  CHECK_FALSE(UpToDate(p.Rows()));
+  CHECK_FALSE(UpToDate(p.Train()));
+  CHECK_FALSE(UpToDate(p.Evaluate()));
+  const auto written = fs::last_write_time(p.dir / "artifacts/policies/tiny.h5");
+  CHECK(UpToDate(p.Terrain()));
+  CHECK(UpToDate(p.Rows()));
+  CHECK(UpToDate(p.Train()));
+  CHECK(UpToDate(p.Evaluate()));
+  CHECK(fs::last_write_time(p.dir / "artifacts/policies/tiny.h5") == written);
+  // --force runs a stage although it is up to date.
+  CHECK_FALSE(UpToDate(p.Train("--force")));
+}
+
+TEST_CASE("changing one key re-runs that stage and what is downstream, nothing else",
+          "[cli][skipping]") {
+  Pipeline p;
+  p.Terrain();
+  p.Rows();
+  p.Train();
+  p.Evaluate();
+  // Regenerating the terrain with the same config gives a new file (new time stamps) with the
+  // same meaning: the policy trained on it stays up to date.
+  CHECK_FALSE(UpToDate(p.Terrain("--force")));
+  CHECK(UpToDate(p.Train()));
+  CHECK(UpToDate(p.Evaluate()));
+  // A training key: train-expert and evaluate re-run, the terrain does not.
+  CHECK_FALSE(UpToDate(p.Train("--set ppo.entropy_coef=0.02")));
+  CHECK(UpToDate(p.Terrain()));
+  CHECK(UpToDate(p.Rows()));
+  CHECK_FALSE(UpToDate(p.Evaluate()));
+  CHECK(UpToDate(p.Evaluate()));
+  // A terrain key: the terrain, the policy trained on it and the evaluation re-run.
+  CHECK_FALSE(UpToDate(p.Terrain("--set seed=5")));
+  CHECK_FALSE(UpToDate(p.Train("--set ppo.entropy_coef=0.02")));
+  CHECK_FALSE(UpToDate(p.Evaluate()));
+}
+
+TEST_CASE("a finished run is extended by resuming when its budget grows", "[cli][skipping]") {
+  Pipeline p;
+  p.Terrain();
+  p.Train();  // smoke: 2 iterations
+  const std::string out = p.Train("--set train.max_iterations=3");
+  CHECK(out.find("unfinished run of this config; resuming") != std::string::npos);
+  CHECK(out.find("at iteration 3") != std::string::npos);
+}
