@@ -66,7 +66,7 @@ terrain: build
 # Stage 2: train-expert, each expert on its own curriculum, the generalist on the mixed one.
 experts: $(addprefix expert-,$(EXPERTS))
 
-expert-%: terrain
+$(addprefix expert-,$(EXPERTS)): expert-%: terrain
 	$(MTAC) train-expert --config configs/experts/$*.yaml --profile $(PROFILE) \
 	  --out $(POLICY_DIR)/$*$(SUFFIX).h5 --threads $(TRAIN_THREADS) $(STAGE_FLAGS)
 

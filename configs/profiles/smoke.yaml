@@ -39,9 +39,8 @@ train_high:
 evaluate:
   policy_suffix: _smoke
   rows:
-    velocities_mps: [1.75]
     num_trials: 1
   test_map:
     num_trials: 1
   trial:
-    time_budget_factor: 0.5
+    time_budget_factor: 0.25

@@ -2,7 +2,8 @@
 # baseline (legged_gym's curriculum) on 1 x 5 evaluation rows of its terrain, at 50 % and 100 %
 # difficulty and 0.75 and 1.75 m/s, by completion rate; and the integrated MTAC controller
 # against the generalist and each single expert on the test map. Protocol: docs/evaluation.md.
-# Profiles set policy_suffix (their policies are NAME_PROFILE.h5; quick's are NAME.h5).
+# Profiles set policy_suffix (their policies are NAME_PROFILE.h5; quick's are NAME.h5) and the
+# budget: rows.num_trials (default 15), test_map.num_trials (12), trial.time_budget_factor (2).
 name: paper
 seed: 1
 policies:
@@ -18,14 +19,10 @@ rows:
   terrain_types: [stairs, bumpy, steps]
   difficulty_scales: [0.5, 1.0]
   velocities_mps: [0.75, 1.75]
-  num_trials: 15
 test_map:
   terrain_file: artifacts/terrain/test_map.h5
   policies: [mtac, generalist, bumpy_expert, stairs_expert, steps_expert]
   velocities_mps: [1.0]
-  num_trials: 12
 trial:
-  time_budget_factor: 2.0
   start_jitter_y_m: 0.25
-  start_jitter_yaw_rad: 0.15
   rollout_stride_steps: 2
