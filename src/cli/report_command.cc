@@ -20,6 +20,9 @@ void AddReportCommand(CLI::App& app) {
       ->add_option("--profiles", o->profiles_dir,
                    "Profile folder, to name the training profile of each policy")
       ->capture_default_str();
+  command->add_flag_function(
+      "--force", [](int64_t) {},
+      "Accepted for the pipeline's FORCE=1; the report is always rewritten (it takes seconds)");
   command->callback([o] {
     const auto s = stages::RunReport(*o);
     std::printf("report: %lld trials in %lld cells; wrote %zu files to %s (see %s)\n",
