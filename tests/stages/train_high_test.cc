@@ -303,3 +303,34 @@ TEST_CASE("On flat ground the selector learns to prefer the walking expert",
   CHECK(share.front() < 0.7);
   CHECK(share.back() > 0.85);
 }
+
+TEST_CASE("The blend selector and the compact_15 observation with height samples train and drive",
+          "[stages][train_high][variants]") {
+  mtac::testing::TempDir dir("train_high_variants");
+  const auto& e = Experts();
+  TrainHighConfig blend = TinyHigh({e.a, e.b}, 1);
+  blend.controller.selector = "blend";
+  TrainHighConfig compact = TinyHigh({e.a, e.b}, 1);
+  compact.controller.observation = "compact_15";
+  compact.controller.height_samples = true;  // 5 x 3 samples
+  for (const auto& [config, observation_size] :
+       {std::pair{blend, 36}, std::pair{compact, 12 + 2 + 15}}) {
+    const auto out = dir / (config.controller.selector + config.controller.observation + ".h5");
+    TrainHigh(config, out, false);
+    const LoadedHighPolicy policy = LoadHighPolicy(out);
+    CHECK(policy.observation_size == observation_size);
+    CHECK(policy.action_size == 3);  // two confidences and the duration
+    auto driver = LoadPolicyDriver(out, 2);
+    PlaneEnv plane(*policy.experts, 2);
+    std::vector<float> obs(2 * 48), actions(2 * 12);
+    plane.env->GetObservations(obs);
+    for (int i = 0; i < 2; ++i) driver->ResetEpisode(i);
+    driver->Act(*plane.env, obs, actions);
+    for (int i = 0; i < 2; ++i) {
+      const auto w = driver->expert_weights(i);
+      REQUIRE(w.size() == 2);
+      CHECK(w[0] + w[1] == Approx(1.0f));
+      if (config.controller.selector == "blend") CHECK(w[0] > 0.0f);
+    }
+  }
+}
