@@ -77,7 +77,8 @@ PlaySummary RunPlay(const PlayOptions& o) {
   for (int i = 0; i < n; ++i) driver->ResetEpisode(i);
   const int num_experts = static_cast<int>(driver->expert_names().size());
   std::vector<int32_t> active_expert(static_cast<size_t>(steps) * n, -1);  // (steps x n)
-  std::vector<float> expert_weights(static_cast<size_t>(steps) * n * num_experts);
+  std::vector<float> expert_weights(static_cast<size_t>(steps) * n * num_experts),
+      expert_confidences(expert_weights.size());
   std::vector<float> obs(static_cast<size_t>(n) * environment.observation_size()),
       actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
   std::vector<uint8_t> dones(n), time_outs(n), alive(n, 1);
@@ -92,9 +93,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
     driver->Act(environment, obs, actions);
     for (int i = 0; i < n && num_experts > 0; ++i) {
       active_expert[static_cast<size_t>(t) * n + i] = driver->active_expert(i);
+      const size_t row = (static_cast<size_t>(t) * n + i) * num_experts;
       const auto weights = driver->expert_weights(i);
-      std::copy(weights.begin(), weights.end(),
-                expert_weights.begin() + (static_cast<size_t>(t) * n + i) * num_experts);
+      std::copy(weights.begin(), weights.end(), expert_weights.begin() + row);
+      const auto confidences = driver->expert_confidences(i);
+      std::copy(confidences.begin(), confidences.end(), expert_confidences.begin() + row);
     }
     environment.Step(actions, {obs, rewards, dones, time_outs});
     for (int i = 0; i < n; ++i) {
@@ -164,9 +167,10 @@ PlaySummary RunPlay(const PlayOptions& o) {
     w.SetAttribute("/", "expert_names", driver->expert_names());
     w.WriteArray("/rollout/active_expert", active_expert.data(),
                  {static_cast<hsize_t>(steps), static_cast<hsize_t>(n)});
-    w.WriteArray(
-        "/rollout/expert_weights", expert_weights.data(),
-        {static_cast<hsize_t>(steps), static_cast<hsize_t>(n), static_cast<hsize_t>(num_experts)});
+    const std::vector<hsize_t> dims = {static_cast<hsize_t>(steps), static_cast<hsize_t>(n),
+                                       static_cast<hsize_t>(num_experts)};
+    w.WriteArray("/rollout/expert_weights", expert_weights.data(), dims);
+    w.WriteArray("/rollout/expert_confidences", expert_confidences.data(), dims);
   }
   std::vector<uint8_t> fell(n);
   for (int i = 0; i < n; ++i) fell[i] = !alive[i];

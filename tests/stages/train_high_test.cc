@@ -264,6 +264,11 @@ TEST_CASE("A high-level policy drives evaluate and play through PolicyDriver",
   const auto active = mtac::h5::Reader(o.out).ReadArray<int32_t>("/rollout/active_expert");
   CHECK(active.dims == std::vector<hsize_t>{10, 2});
   for (int32_t k : active.data) CHECK((k == 0 || k == 1));
+  const auto confidences = mtac::h5::Reader(o.out).ReadArray<float>("/rollout/expert_confidences");
+  CHECK(confidences.dims == std::vector<hsize_t>{10, 2, 2});
+  // argmax: the active expert is the one of highest confidence.
+  for (int r = 0; r < 20; ++r)
+    CHECK(active.data[r] == (confidences.data[2 * r + 1] > confidences.data[2 * r] ? 1 : 0));
 }
 
 TEST_CASE("On flat ground the selector learns to prefer the walking expert",
