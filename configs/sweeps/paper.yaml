@@ -24,5 +24,6 @@ test_map:
   policies: [mtac, generalist, bumpy_expert, stairs_expert, steps_expert]
   velocities_mps: [1.0]
 trial:
+  lookahead_m: 4.0        # steer toward the centre line 4 m ahead (a blind robot drifts otherwise)
   start_jitter_y_m: 0.25
   rollout_stride_steps: 2

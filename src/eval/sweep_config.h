@@ -74,6 +74,9 @@ struct TrialConfig {
   // Gain of the heading controller that keeps the robot facing +x: yaw-rate command
   // clip(gain * wrap(0 - yaw), +-1 rad/s), as legged_gym's heading mode; 0 = the policy's own.
   double heading_gain = 0.0;
+  // Steering toward the course's centre line: the heading command points at the centre line this
+  // far ahead of the base (pure pursuit); 0 holds the heading +x.
+  double lookahead_m = 0.0;
   int rollout_stride_steps = 2;  // one rollout sample every this many control steps
   template <class V>
   void Visit(V& v) {
@@ -81,6 +84,7 @@ struct TrialConfig {
     v("start_jitter_y_m", start_jitter_y_m, Check::NonNegative());
     v("start_jitter_yaw_rad", start_jitter_yaw_rad, Check::NonNegative());
     v("heading_gain", heading_gain, Check::NonNegative());
+    v("lookahead_m", lookahead_m, Check::NonNegative());
     v("rollout_stride_steps", rollout_stride_steps, Check::Positive());
   }
 };

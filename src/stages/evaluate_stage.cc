@@ -193,7 +193,17 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
   std::vector<long> live_steps(n);
   int undecided = n;
   environment.GetObservations(obs);
+  const double lookahead_m = config.trial.lookahead_m;
   for (long step = 1; undecided > 0; ++step) {
+    if (lookahead_m > 0.0)  // steer toward the centre line (obs already hold the old command)
+      for (int j = 0; j < n; ++j) {
+        if (judges[j].decided()) continue;
+        const TrialSpec& t = specs[indices[j]];
+        const terrain::Course& c = map->courses[t.course];
+        const double y_m = sim::p_GB_G(environment.batch().data(j)).y();
+        const double heading = std::atan2(0.5 * (c.y_min_m + c.y_max_m) - y_m, lookahead_m);
+        environment.SetFixedCommand(j, env::Command{t.velocity_mps, 0.0, 0.0, heading}, true);
+      }
     driver->Act(environment, obs, actions);
     environment.Step(actions, {obs, rewards, dones, time_outs});
     for (int j = 0; j < n; ++j) {
