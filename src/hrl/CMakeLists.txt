@@ -1,4 +1,6 @@
 add_library(mtac_hrl STATIC
+  categorical_policy.cc
+  categorical_ppo_update.cc
   decision_clock.cc
   high_level_observation.cc
   high_level_reward.cc

@@ -14,8 +14,9 @@ struct ControllerConfig {
   // "blend": softmax(confidence / blend_temperature) weights mix the experts' actions at every
   // control step while the decision holds (the paper's future work; d_min_s = d_max_s = dt gives
   // a gate re-evaluated every step);
-  // "categorical": a discrete choice from a learned categorical distribution (not implemented:
-  // rl::Ppo has only a Gaussian head; rejected by Validate).
+  // "categorical": a discrete choice drawn from a learned categorical distribution over the
+  // experts (softmax of the first outputs; hrl/categorical_policy.h); deterministic use runs its
+  // mode.
   std::string selector = "argmax";
   // "paper": v_GB_B, w_GB_B, g_B, command, joint positions, joint velocities (36 values, taken
   // from the experts' own scaled observation); "compact_15": v_GB_B, w_GB_B, g_B, command and a
@@ -51,9 +52,6 @@ struct ControllerConfig {
   // Empty when consistent, else the problem (key and reason).
   std::string Validate() const {
     if (d_max_s < d_min_s) return "controller.d_max_s: must be >= controller.d_min_s";
-    if (selector == "categorical")
-      return "controller.selector: 'categorical' is not implemented (rl::Ppo has only a Gaussian "
-             "policy head); use 'argmax' or 'blend'";
     return "";
   }
 };

@@ -13,6 +13,8 @@
 #include "core/rng.h"
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
+#include "hrl/categorical_policy.h"
+#include "hrl/categorical_ppo_update.h"
 #include "hrl/high_level_reward.h"
 #include "hrl/semi_mdp_gae.h"
 #include "rl/checkpoint.h"
@@ -182,6 +184,7 @@ class HighLevelTrainer {
   double dt_s_ = 0.02;
   long max_episode_steps_ = 0;
   std::unique_ptr<rl::Ppo> ppo_;
+  std::unique_ptr<hrl::CategoricalPpoUpdate> categorical_;  // the categorical selector's update
   std::vector<RobotState> robots_;
   std::vector<int32_t> durations_;  // (num_steps x num_robots) tau of each stored transition
   std::vector<float> last_values_;  // (num_robots)
@@ -257,6 +260,8 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
   const int obs_size = high_observation_size(), act_size = high_action_size();
   ppo_ = std::make_unique<rl::Ppo>(config.ppo, num_robots_, obs_size, act_size, config.seed,
                                    num_threads);
+  if (config.controller.selector == "categorical")
+    categorical_ = std::make_unique<hrl::CategoricalPpoUpdate>(*ppo_, experts_->size());
   actor_ws_ = rl::MlpWorkspace(ppo_->model().actor().shape(), num_robots_);
   critic_ws_ = rl::MlpWorkspace(ppo_->model().critic().shape(), num_robots_);
   batch_obs_.resize(static_cast<size_t>(num_robots_) * obs_size);
@@ -375,8 +380,18 @@ void HighLevelTrainer::DecideDue(Group& g, IterationCounts& counts) {
     RobotState& st = robots_[robot];
     const float value = values(r, 0);
     FinishTransition(st, robot, /*done=*/false, value);
-    for (int k = 0; k < act_size; ++k)
-      batch_action_[k] = means(r, k) + std[k] * static_cast<float>(st.noise_rng.Normal());
+    if (categorical_) {  // [one-hot(k), u]: k ~ softmax(logits), u ~ N(mu, s^2)
+      const int E = experts_->size();
+      const int k = hrl::SampleCategorical(
+          std::span<const float>(means.data() + static_cast<size_t>(r) * act_size, E),
+          st.noise_rng);
+      for (int j = 0; j < E; ++j) batch_action_[j] = j == k ? 1.0f : 0.0f;
+      for (int j = E; j < act_size; ++j)
+        batch_action_[j] = means(r, j) + std[j] * static_cast<float>(st.noise_rng.Normal());
+    } else {
+      for (int k = 0; k < act_size; ++k)
+        batch_action_[k] = means(r, k) + std[k] * static_cast<float>(st.noise_rng.Normal());
+    }
     if (st.recorded < s.num_steps()) {
       st.row = static_cast<int64_t>(st.recorded) * num_robots_ + robot;
       std::copy(batch_obs_.begin() + static_cast<size_t>(r) * obs_size,
@@ -385,7 +400,11 @@ void HighLevelTrainer::DecideDue(Group& g, IterationCounts& counts) {
       for (int k = 0; k < act_size; ++k) s.action_mean(st.row)[k] = means(r, k);
       s.values_[st.row] = value;
       s.log_probs_[st.row] = static_cast<float>(
-          rl::GaussianLogProb(batch_action_.data(), s.action_mean(st.row), std, act_size));
+          categorical_
+              ? hrl::CategoricalLogProb(batch_action_,
+                                        std::span<const float>(s.action_mean(st.row), act_size),
+                                        std::span<const float>(std, act_size), experts_->size())
+              : rl::GaussianLogProb(batch_action_.data(), s.action_mean(st.row), std, act_size));
       st.reward_sum = 0.0;
       st.discount = 1.0;
       st.duration_steps = 0;
@@ -511,7 +530,7 @@ std::vector<double> HighLevelTrainer::RunIteration(double wall_offset_s,
   in.lam = config_.ppo.lam;
   hrl::ComputeSemiMdpGae(in, s.advantages_.data(), s.returns_.data());
   rl::NormalizeAdvantages(s.advantages_.data(), s.num_transitions());
-  const rl::UpdateStats update = ppo_->Update();
+  const rl::UpdateStats update = categorical_ ? categorical_->Update(*ppo_) : ppo_->Update();
   ++iteration_;
   const auto t2 = std::chrono::steady_clock::now();
 

@@ -87,8 +87,8 @@ TEST_CASE("Mixing with one-hot weights returns that expert's action exactly", "[
   CHECK(out[2] == Approx(-1.65f));
 }
 
-TEST_CASE("The categorical selector is refused until it exists", "[hrl][selector]") {
-  CHECK_THAT(Config("categorical", 0.2, 1.0).Validate(), Catch::Contains("not implemented"));
+TEST_CASE("Selector configs are validated", "[hrl][selector]") {
+  CHECK(Config("categorical", 0.2, 1.0).Validate().empty());
   CHECK_THAT(Config("argmax", 1.0, 0.2).Validate(), Catch::Contains("d_max_s"));
   CHECK(Config("blend", 0.2, 1.0).Validate().empty());
 }

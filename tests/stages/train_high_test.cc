@@ -273,6 +273,8 @@ TEST_CASE("A high-level policy drives evaluate and play through PolicyDriver",
 
 TEST_CASE("On flat ground the selector learns to prefer the walking expert",
           "[stages][train_high][learning]") {
+  const std::string selector = GENERATE(as<std::string>(), "argmax", "categorical");
+  INFO("selector " << selector);
   // The committed flat-ground walker (artifacts/policies/flat.h5) against a barely trained
   // expert of the same robot and observation layout; both paths are relative to the source
   // tree, as the policies' configs are.
@@ -291,6 +293,7 @@ TEST_CASE("On flat ground the selector learns to prefer the walking expert",
   weak.train.max_iterations = 1;
   const auto weak_path = Train(weak, dir / "weak.h5");
   TrainHighConfig c = TinyHigh({walker, weak_path}, 12);
+  c.controller.selector = selector;
   c.controller.d_min_s = 0.4;  // fixed duration: the choice alone is learned
   c.controller.d_max_s = 0.4;
   c.episodes.episode_length_s = 6.0;
@@ -309,7 +312,7 @@ TEST_CASE("On flat ground the selector learns to prefer the walking expert",
   CHECK(share.back() > 0.85);
 }
 
-TEST_CASE("The blend selector and the compact_15 observation with height samples train and drive",
+TEST_CASE("The blend and categorical selectors and compact_15 with height samples train and drive",
           "[stages][train_high][variants]") {
   mtac::testing::TempDir dir("train_high_variants");
   const auto& e = Experts();
@@ -318,8 +321,10 @@ TEST_CASE("The blend selector and the compact_15 observation with height samples
   TrainHighConfig compact = TinyHigh({e.a, e.b}, 1);
   compact.controller.observation = "compact_15";
   compact.controller.height_samples = true;  // 5 x 3 samples
+  TrainHighConfig categorical = TinyHigh({e.a, e.b}, 1);
+  categorical.controller.selector = "categorical";
   for (const auto& [config, observation_size] :
-       {std::pair{blend, 36}, std::pair{compact, 12 + 2 + 15}}) {
+       {std::pair{blend, 36}, std::pair{compact, 12 + 2 + 15}, std::pair{categorical, 36}}) {
     const auto out = dir / (config.controller.selector + config.controller.observation + ".h5");
     TrainHigh(config, out, false);
     const LoadedHighPolicy policy = LoadHighPolicy(out);
@@ -336,6 +341,8 @@ TEST_CASE("The blend selector and the compact_15 observation with height samples
       REQUIRE(w.size() == 2);
       CHECK(w[0] + w[1] == Approx(1.0f));
       if (config.controller.selector == "blend") CHECK(w[0] > 0.0f);
+      if (config.controller.selector == "categorical")  // the mode: one-hot
+        CHECK(((w[0] == 1.0f && w[1] == 0.0f) || (w[0] == 0.0f && w[1] == 1.0f)));
     }
   }
 }
