@@ -1,11 +1,41 @@
 #include "cli/report_command.h"
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
+#include "core/error.h"
+#include "core/provenance.h"
+#include "core/sha256.h"
 #include "stages/report_stage.h"
 
 namespace mtac::cli {
+namespace {
+
+constexpr int kReportStageVersion = 1;
+
+namespace stamp_file {
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw Error(tmp.string() + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace stamp_file
+}  // namespace
 
 void AddReportCommand(CLI::App& app) {
   auto o = std::make_shared<stages::ReportOptions>();
@@ -20,11 +50,22 @@ void AddReportCommand(CLI::App& app) {
       ->add_option("--profiles", o->profiles_dir,
                    "Profile folder, to name the training profile of each policy")
       ->capture_default_str();
-  command->add_flag_function(
-      "--force", [](int64_t) {},
-      "Accepted for the pipeline's FORCE=1; the report is always rewritten (it takes seconds)");
-  command->callback([o] {
+  auto force = std::make_shared<bool>(false);
+  command->add_flag("--force", *force, "Rewrite the report even when it is up to date");
+  command->callback([o, force] {
+    // Stage skipping: the report folder records the fingerprint of what it was made from (the
+    // evaluation file's fingerprint, the paper's numbers, the report stage version).
+    const std::filesystem::path stamp = o->out / ".fingerprint";
+    const std::string fingerprint =
+        Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" + InputFingerprint(o->in) +
+                  "\n" + Sha256File(o->paper) + "\n");
+    if (!*force && std::filesystem::exists(o->out / "README.md") &&
+        std::filesystem::exists(stamp) && stamp_file::ReadAll(stamp) == fingerprint) {
+      std::printf("report: %s is up to date\n", o->out.c_str());
+      return;
+    }
     const auto s = stages::RunReport(*o);
+    stamp_file::WriteAtomically(stamp, fingerprint);
     std::printf("report: %lld trials in %lld cells; wrote %zu files to %s (see %s)\n",
                 static_cast<long long>(s.num_trials), static_cast<long long>(s.num_cells),
                 s.files.size(), o->out.c_str(), (o->out / "README.md").c_str());

@@ -56,6 +56,9 @@ struct Pipeline {
   std::string Evaluate() const {
     return Run("evaluate --config sweep.yaml --out artifacts/eval/tiny.h5 --quiet");
   }
+  std::string Report() const {
+    return Run("report --in artifacts/eval/tiny.h5 --out reports/tiny");
+  }
 };
 
 bool UpToDate(const std::string& out) { return out.find("is up to date") != std::string::npos; }
@@ -68,11 +71,13 @@ TEST_CASE("a second run of the chain is a no-op", "[cli][skipping]") {
   CHECK_FALSE(UpToDate(p.Rows()));
   CHECK_FALSE(UpToDate(p.Train()));
   CHECK_FALSE(UpToDate(p.Evaluate()));
+  CHECK_FALSE(UpToDate(p.Report()));
   const auto written = fs::last_write_time(p.dir / "artifacts/policies/tiny.h5");
   CHECK(UpToDate(p.Terrain()));
   CHECK(UpToDate(p.Rows()));
   CHECK(UpToDate(p.Train()));
   CHECK(UpToDate(p.Evaluate()));
+  CHECK(UpToDate(p.Report()));
   CHECK(fs::last_write_time(p.dir / "artifacts/policies/tiny.h5") == written);
   // --force runs a stage although it is up to date.
   CHECK_FALSE(UpToDate(p.Train("--force")));
@@ -96,10 +101,12 @@ TEST_CASE("changing one key re-runs that stage and what is downstream, nothing e
   CHECK(UpToDate(p.Rows()));
   CHECK_FALSE(UpToDate(p.Evaluate()));
   CHECK(UpToDate(p.Evaluate()));
+  p.Report();
   // A terrain key: the terrain, the policy trained on it and the evaluation re-run.
   CHECK_FALSE(UpToDate(p.Terrain("--set seed=5")));
   CHECK_FALSE(UpToDate(p.Train("--set ppo.entropy_coef=0.02")));
   CHECK_FALSE(UpToDate(p.Evaluate()));
+  CHECK_FALSE(UpToDate(p.Report()));
 }
 
 TEST_CASE("a finished run is extended by resuming when its budget grows", "[cli][skipping]") {
