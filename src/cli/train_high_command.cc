@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "cli/config_options.h"
+#include "core/hdf5_file.h"
+#include "core/up_to_date.h"
 #include "stages/train_high_stage.h"
 
 namespace mtac::cli {
@@ -24,6 +26,7 @@ void AddTrainHighCommand(CLI::App& app) {
     bool resume = false;
     int threads = 2;
     bool quiet = false;
+    bool force = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -37,6 +40,8 @@ void AddTrainHighCommand(CLI::App& app) {
   command->add_option("--threads", options->threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   command->add_flag("--quiet", options->quiet, "No per-iteration progress lines");
+  command->add_flag("--force", options->force,
+                    "Train from scratch even when --out is up to date or resumable");
   command->callback([options] {
     const auto config =
         config::Load<stages::TrainHighConfig>(MakeLoadRequest(options->config, "train_high"));
@@ -47,6 +52,24 @@ void AddTrainHighCommand(CLI::App& app) {
                   ? std::filesystem::path("artifacts/policies") / (config.name + ".h5")
                   : options->out;
     run.resume = options->resume;
+    if (!options->resume && !options->force) {
+      // Stage skipping, as train-expert: keep an up-to-date policy, continue an unfinished run.
+      FreshnessCheck check =
+          CheckFreshness(run.out, stages::TrainHighHeader(config, yaml, /*complete=*/true));
+      if (check.freshness == Freshness::kUpToDate &&
+          h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <
+              config.train.max_iterations)
+        check.freshness = Freshness::kIncomplete;
+      if (check.freshness == Freshness::kUpToDate) {
+        std::printf("train-high: %s is up to date\n", run.out.c_str());
+        return;
+      }
+      if (check.freshness == Freshness::kIncomplete) {
+        std::printf("train-high: %s is an unfinished run of this config; resuming it\n",
+                    run.out.c_str());
+        run.resume = true;
+      }
+    }
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     run.stop = &g_stop_requested;

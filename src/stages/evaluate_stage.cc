@@ -87,8 +87,8 @@ std::vector<TrialSpec> PlanTrials(const SweepConfig& config,
         rng.Uniform(-config.trial.start_jitter_yaw_rad, config.trial.start_jitter_yaw_rad);
   };
   const auto& rows = config.rows;
-  const terrain::TerrainMap& row_map = maps.at(rows.terrain_file);
   for (const std::string& name : rows.policies) {
+    const terrain::TerrainMap& row_map = maps.at(rows.terrain_file);
     const int p = config.FindPolicy(name);
     uint64_t key = 0;
     for (const std::string& type : rows.terrain_types)

@@ -633,6 +633,25 @@ void HighLevelTrainer::Load(const h5::Reader& r) {
 
 }  // namespace
 
+ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+                               bool complete) {
+  ArtifactHeader h{kHighPolicySchema,
+                   kHighPolicySchemaVersion,
+                   "train-high",
+                   kTrainHighStageVersion,
+                   config_yaml,
+                   config.seed,
+                   {}};
+  for (const std::string& e : config.experts) h.inputs.emplace_back(e);
+  for (const std::string& f : config.episodes.terrain_files)
+    if (f != "plane") h.inputs.emplace_back(f);
+  TrainHighConfig identity = config;
+  identity.train = {};
+  h.identity_yaml = config::ToYaml(identity);
+  h.complete = complete;
+  return h;
+}
+
 TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -652,10 +671,9 @@ TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& 
     if (log.num_rows() > 0) wall_offset_s = log.column("wall_time_s").back();
     resume_from.reset();
   }
-  const auto save = [&] {
+  const auto save = [&](bool complete) {
     h5::Writer w(options.out);
-    WriteProvenance(w, {kHighPolicySchema, kHighPolicySchemaVersion, "train-high",
-                        kTrainHighStageVersion, config_yaml, config.seed, trainer.inputs()});
+    WriteProvenance(w, TrainHighHeader(config, config_yaml, complete));
     w.SetAttribute("/", "name", config.name);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(trainer.high_observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(trainer.high_action_size()));
@@ -705,7 +723,7 @@ TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& 
           Clock(per_iteration * (config.train.max_iterations - trainer.iteration())).c_str());
       std::fflush(stdout);
     }
-    if (last || stop || trainer.iteration() % config.train.save_interval == 0) save();
+    if (last || stop || trainer.iteration() % config.train.save_interval == 0) save(last);
     if (stop && !last) {
       summary.interrupted = true;
       break;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/provenance.h"
 #include "stages/train_high_config.h"
 
 namespace mtac::stages {
@@ -29,6 +30,12 @@ struct TrainHighSummary {
   double final_mean_return = 0.0;
   std::vector<double> final_expert_shares;  // share of control steps per expert, last iteration
 };
+
+// The provenance header of the high-level policy this config trains (inputs: the expert files,
+// then the terrain files). train.* is not part of its identity, so a finished run can be
+// extended by resuming it with a larger max_iterations.
+ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+                               bool complete);
 
 TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options);
