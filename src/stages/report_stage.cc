@@ -121,6 +121,7 @@ struct PolicyFileInfo {
 
 struct Inputs {
   std::vector<PolicyFileInfo> policies;  // schema mtac.policy: training curves drawn
+  std::vector<PolicyFileInfo> others;    // other policy files the trials used (no curves)
   std::vector<std::string> terrains;     // schema mtac.terrain
   std::vector<std::string> notes;        // files skipped, and why
 };
@@ -190,11 +191,14 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
         inputs.terrains.push_back(path);
         continue;
       }
-      if (schema != kPolicySchema) {
+      const bool low_level = schema == kPolicySchema;
+      if (!low_level && (used_by.empty() || !r.HasAttribute("/", "config_yaml"))) {
         inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
                                ": no training curves");
         continue;
       }
+      // A low-level policy, or another policy artifact the trials used (the high-level MTAC
+      // controller): its provenance goes into the table either way.
       PolicyFileInfo info;
       info.path = path;
       info.used_by = used_by.empty() ? "-" : used_by;
@@ -202,15 +206,24 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
       info.name = r.HasAttribute("/", "name") ? r.GetStringAttribute("/", "name") : "";
       const YAML::Node config = YAML::Load(p.config_yaml);
       const TrainExpertConfig defaults;
-      info.num_envs = YamlInt(config, "env", "num_envs", defaults.env.num_envs);
+      info.num_envs = YamlInt(config, "env", "num_envs", low_level ? defaults.env.num_envs : 0);
       info.max_iterations =
-          YamlInt(config, "train", "max_iterations", defaults.train.max_iterations);
-      info.iteration = r.ReadScalar<int64_t>("/progress/iteration");
+          YamlInt(config, "train", "max_iterations", low_level ? defaults.train.max_iterations : 0);
+      info.iteration =
+          r.Has("/progress/iteration") ? r.ReadScalar<int64_t>("/progress/iteration") : -1;
       info.seed = p.seed;
       info.git_commit = p.git_commit + (p.git_dirty ? " (dirty)" : "");
       info.created_utc = p.created_utc;
-      info.profile = MatchProfile(profiles_dir, info.num_envs, info.max_iterations);
+      info.profile =
+          low_level ? MatchProfile(profiles_dir, info.num_envs, info.max_iterations) : "-";
+      if (!low_level) {
+        inputs.others.push_back(info);
+        inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
+                               ": no training curves");
+        continue;
+      }
       if (!r.Has("/log/iteration")) {
+        inputs.others.push_back(info);
         inputs.notes.push_back("`" + path + "`: no training log, no training curves");
         continue;
       }
@@ -557,15 +570,18 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     s << ".\n";
   }
   s << "\n";
-  if (!inputs.policies.empty()) {
+  if (!inputs.policies.empty() || !inputs.others.empty()) {
     eval::Table t;
     t.header = {"policy file", "used by", "name",       "profile", "robots",
                 "iterations",  "seed",    "git commit", "created"};
-    for (const auto& info : inputs.policies)
-      t.AddRow({Code(info.path), info.used_by, info.name, info.profile,
-                std::to_string(info.num_envs),
-                std::to_string(info.iteration) + " of " + std::to_string(info.max_iterations),
-                std::to_string(info.seed), Code(info.git_commit), info.created_utc});
+    const auto count = [](int64_t n) { return n > 0 ? std::to_string(n) : std::string("-"); };
+    for (const auto* list : {&inputs.policies, &inputs.others})
+      for (const auto& info : *list)
+        t.AddRow({Code(info.path), info.used_by, info.name, info.profile, count(info.num_envs),
+                  (info.iteration >= 0 ? std::to_string(info.iteration) : std::string("-")) +
+                      (info.max_iterations > 0 ? " of " + std::to_string(info.max_iterations)
+                                               : std::string()),
+                  std::to_string(info.seed), Code(info.git_commit), info.created_utc});
     s << "Policies (the profile is named by matching the training budget against "
       << Code(options.profiles_dir.string()) << "):\n\n"
       << eval::ToMarkdown(t) << "\n";
