@@ -624,7 +624,9 @@ ReportSummary RunReport(const ReportOptions& options) {
   write("completion_rates.csv", eval::ToCsv(raw));
   for (const auto& r : reports) {
     const auto png = options.out / ("completion_" + Slug(r.type) + ".png");
-    WriteCompletionChart(r.table.caption, r.groups, r.series, r.bars, png);
+    WriteCompletionChart(
+        r.type == kTestMap ? "Integrated test map: success rates" : r.table.caption, r.groups,
+        r.series, r.bars, png);
     summary.files.push_back(png);
   }
   for (const auto& f : figures) {
