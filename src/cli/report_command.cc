@@ -55,17 +55,22 @@ void AddReportCommand(CLI::App& app) {
   command->callback([o, force] {
     // Stage skipping: the report folder records the fingerprint of what it was made from (the
     // evaluation file's fingerprint, the paper's numbers, the report stage version).
+    // Inputs are fingerprinted only once they exist (a missing one is RunReport's one-line
+    // error, "FILE: file not found", not a hashing error).
     const std::filesystem::path stamp = o->out / ".fingerprint";
-    const std::string fingerprint =
-        Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" + InputFingerprint(o->in) +
-                  "\n" + Sha256File(o->paper) + "\n");
-    if (!*force && std::filesystem::exists(o->out / "README.md") &&
-        std::filesystem::exists(stamp) && stamp_file::ReadAll(stamp) == fingerprint) {
+    const auto fingerprint = [&] {
+      return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +
+                       InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n");
+    };
+    if (!*force && std::filesystem::is_regular_file(o->in) &&
+        std::filesystem::is_regular_file(o->paper) &&
+        std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
+        stamp_file::ReadAll(stamp) == fingerprint()) {
       std::printf("report: %s is up to date\n", o->out.c_str());
       return;
     }
     const auto s = stages::RunReport(*o);
-    stamp_file::WriteAtomically(stamp, fingerprint);
+    stamp_file::WriteAtomically(stamp, fingerprint());
     std::printf("report: %lld trials in %lld cells; wrote %zu files to %s (see %s)\n",
                 static_cast<long long>(s.num_trials), static_cast<long long>(s.num_cells),
                 s.files.size(), o->out.c_str(), (o->out / "README.md").c_str());
