@@ -55,7 +55,8 @@ TEST_CASE("Wilson intervals have exact ends at 0/n and n/n and contain the estim
         WilsonInterval(5, 10).upper - WilsonInterval(5, 10).lower);
 }
 
-TEST_CASE("Wilson intervals reject impossible counts and give NaN for no trials", "[eval][wilson]") {
+TEST_CASE("Wilson intervals reject impossible counts and give NaN for no trials",
+          "[eval][wilson]") {
   CHECK(std::isnan(WilsonInterval(0, 0).lower));
   CHECK(std::isnan(WilsonInterval(0, 0).upper));
   CHECK_THROWS_AS(WilsonInterval(11, 10), mtac::Error);
