@@ -43,6 +43,12 @@ struct Fixture {
                                                           "terrain",
                                                           {}});
     RunTerrainStage(rows, mtac::config::ToYaml(rows), dir / "rows.h5", std::nullopt);
+    const auto map =
+        mtac::config::Load<mtac::terrain::TerrainConfig>({src / "configs/terrain/test_map.yaml",
+                                                          src / "configs/profiles/smoke.yaml",
+                                                          "terrain",
+                                                          {}});
+    RunTerrainStage(map, mtac::config::ToYaml(map), dir / "map.h5", std::nullopt);
     TrainTinyPolicy(dir / "stairs.h5", "stairs");
     TrainTinyPolicy(dir / "bumpy.h5", "bumpy");
     TrainTinyPolicy(dir / "generalist.h5", "generalist");
@@ -149,6 +155,27 @@ TEST_CASE("a sweep naming a missing policy or terrain fails before any trial",
       RunEvaluate(sweep, "", o),
       Catch::Contains("no evaluation course of type 'stairs' at difficulty scale 0.7"));
   CHECK_FALSE(fs::exists(o.out));
+}
+
+TEST_CASE("a test-map-only sweep runs every policy on the map's courses", "[stages][evaluate]") {
+  Fixture f;
+  auto sweep = f.Sweep();
+  sweep.rows.policies.clear();
+  sweep.test_map.terrain_file = (f.dir / "map.h5").string();
+  sweep.test_map.policies = {"generalist"};
+  sweep.test_map.num_trials = 2;
+  sweep.test_map.velocities_mps = {1.0};
+  EvaluateOptions o;
+  o.quiet = true;
+  o.out = f.dir / "map_eval.h5";
+  REQUIRE(RunEvaluate(sweep, "", o).num_trials == 2);
+  const mtac::h5::Reader r(o.out);
+  CHECK(r.ReadStrings("/trials/terrain_type") == std::vector<std::string>{"test_map", "test_map"});
+  CHECK(std::isnan(r.ReadArray<double>("/trials/difficulty_scale").data[0]));
+  // The inputs are the policy actually used and the map, not the unused rows.
+  const auto inputs = r.GetStringsAttribute("/", "input_paths");
+  REQUIRE(inputs.size() == 2);
+  CHECK(fs::path(inputs[1]).filename() == "map.h5");
 }
 
 TEST_CASE("sweep configs reject unknown policy names", "[stages][evaluate]") {
