@@ -18,6 +18,11 @@ void AddPlayCommand(CLI::App& app) {
       ->required();
   command->add_option("--terrain", o->terrain, "Terrain file, or 'plane'");
   command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)");
+  auto heading = std::make_shared<double>(0.0);
+  CLI::Option* heading_option =
+      command->add_option("--heading", *heading,
+                          "Hold this heading (rad) with the heading controller; the yaw rate of "
+                          "--command is then ignored");
   command->add_option("--duration", o->duration_s, "Seconds per episode")
       ->check(CLI::PositiveNumber);
   command->add_option("--episodes", o->num_episodes, "Episodes, run in parallel")
@@ -27,8 +32,9 @@ void AddPlayCommand(CLI::App& app) {
   command->add_option("--out", o->out, "Rollout file (.h5)")->required();
   command->add_option("--gait-plot", *gait, "Gait diagram PNG of episode 0");
   command->add_option("--threads", o->num_threads, "Worker threads")->check(CLI::Range(1, 256));
-  command->callback([o, gait] {
+  command->callback([o, gait, heading, heading_option] {
     if (!gait->empty()) o->gait_plot = *gait;
+    if (heading_option->count() > 0) o->heading_rad = *heading;
     const auto s = stages::RunPlay(*o);
     std::printf(
         "play: %d episodes of %.1f s at command (%.2f, %.2f, %.2f): %d falls; mean |v_x error| "

@@ -63,7 +63,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
   env::LocomotionEnv environment(env_config, model, terrain, o.seed, o.num_threads);
   const env::Command command{o.command[0], o.command[1], o.command[2], 0.0};
   for (int i = 0; i < o.num_episodes; ++i) {
-    environment.SetFixedCommand(i, command);
+    environment.SetFixedCommand(
+        i,
+        env::Command{command.lin_vel_x_mps, command.lin_vel_y_mps, command.ang_vel_yaw_rad_per_s,
+                     o.heading_rad.value_or(0.0)},
+        o.heading_rad.has_value());
     if (o.course >= 0) {
       const auto& c = terrain->courses[o.course];
       environment.SetStartPose(i, Eigen::Vector3d(c.start_m[0], c.start_m[1], c.start_m[2]), 0.0);
@@ -111,7 +115,7 @@ PlaySummary RunPlay(const PlayOptions& o) {
       const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d), w = R.transpose() * sim::w_GB_G(d);
       sum_vx += std::abs(v.x() - command.lin_vel_x_mps);
       sum_v += std::hypot(v.x() - command.lin_vel_x_mps, v.y() - command.lin_vel_y_mps);
-      sum_w += std::abs(w.z() - command.ang_vel_yaw_rad_per_s);
+      sum_w += std::abs(w.z() - environment.command(i).ang_vel_yaw_rad_per_s);  // as applied
       ++count;
       last_alive_position[i] = sim::p_GB_G(d);
     }

@@ -14,6 +14,9 @@ struct PlayOptions {
   std::filesystem::path policy;
   std::string terrain = "plane";                    // a terrain file, or "plane"
   std::array<double, 3> command = {1.0, 0.0, 0.0};  // v_x (m/s), v_y (m/s), yaw rate (rad/s)
+  // When set, the yaw rate follows legged_gym's heading controller toward this heading (rad, G)
+  // instead of command[2], as in training with heading commands.
+  std::optional<double> heading_rad;
   double duration_s = 10.0;
   int num_episodes = 20;
   uint64_t seed = 1;
