@@ -13,7 +13,7 @@
 namespace mtac::cli {
 namespace {
 
-constexpr int kReportStageVersion = 1;
+constexpr int kReportStageVersion = 2;  // 2: high-level training curves
 
 namespace stamp_file {
 

@@ -2,6 +2,7 @@ add_library(mtac_stages STATIC
   evaluate_stage.cc
   expert_set.cc
   gnuplot.cc
+  high_level_training_plots.cc
   high_policy_file.cc
   mtac_controller.cc
   mtac_policy_driver.cc

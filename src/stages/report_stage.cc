@@ -16,6 +16,8 @@
 #include "core/error.h"
 #include "eval/paper_results.h"
 #include "eval/results_table.h"
+#include "stages/high_level_training_plots.h"
+#include "stages/high_policy_file.h"
 #include "stages/policy_file.h"
 #include "stages/report_data.h"
 #include "stages/report_plots.h"
@@ -120,10 +122,11 @@ struct PolicyFileInfo {
 };
 
 struct Inputs {
-  std::vector<PolicyFileInfo> policies;  // schema mtac.policy: training curves drawn
-  std::vector<PolicyFileInfo> others;    // other policy files the trials used (no curves)
-  std::vector<std::string> terrains;     // schema mtac.terrain
-  std::vector<std::string> notes;        // files skipped, and why
+  std::vector<PolicyFileInfo> policies;        // schema mtac.policy: training curves drawn
+  std::vector<PolicyFileInfo> others;          // other policy files the trials used (no curves)
+  std::vector<std::string> terrains;           // schema mtac.terrain
+  std::vector<std::string> notes;              // files skipped, and why
+  std::vector<std::string> high_level_curves;  // PNGs of the high-level policies' training logs
 };
 
 int64_t YamlInt(const YAML::Node& root, const char* section, const char* key, int64_t fallback) {
@@ -218,8 +221,9 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
           low_level ? MatchProfile(profiles_dir, info.num_envs, info.max_iterations) : "-";
       if (!low_level) {
         inputs.others.push_back(info);
-        inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
-                               ": no training curves");
+        if (schema != kHighPolicySchema)  // high-level policies get curves of their own
+          inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
+                                 ": no training curves");
         continue;
       }
       if (!r.Has("/log/iteration")) {
@@ -551,6 +555,8 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     s << "![training curves](training_curves.png)\n\n";
   else
     s << "No policy file with a training log was found.\n\n";
+  for (const std::string& png : inputs.high_level_curves)
+    s << "![high-level training curves](" << png << ")\n\n";
   for (const auto& note : inputs.notes) s << "- " << note << "\n";
   if (!inputs.notes.empty()) s << "\n";
 
@@ -645,6 +651,25 @@ ReportSummary RunReport(const ReportOptions& options) {
       have_curves = true;
     } catch (const Error& error) {
       inputs.notes.push_back(std::string("training curves failed: ") + error.what());
+    }
+  }
+  // The high-level controllers' own training logs.
+  for (const auto& info : inputs.others) {
+    std::string schema;
+    try {
+      schema = h5::Reader(info.path).GetStringAttribute("/", "schema");
+    } catch (const Error&) {
+      continue;
+    }
+    if (schema != kHighPolicySchema) continue;
+    const std::string png = "training_curves_" + Slug(info.name) + ".png";
+    try {
+      WriteHighLevelTrainingCurves(info.path, options.out / png);
+      summary.files.push_back(options.out / png);
+      inputs.high_level_curves.push_back(png);
+    } catch (const Error& error) {
+      inputs.notes.push_back("`" + info.path +
+                             "`: high-level training curves failed: " + error.what());
     }
   }
   write("README.md", Readme(options, e, cells, reports, figures, inputs, have_curves, paper));
