@@ -30,9 +30,11 @@ for png in "$dir"/*.png; do
   [[ $(head -c 8 "$png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
     fail "$(basename "$png") is not a PNG"
 done
-for kind in md tex csv; do
-  n=$(ls "$dir"/*."$kind" 2>/dev/null | grep -cv README || true)
-  [[ $n -ge 4 ]] || fail "expected the three paper tables and the test-map table as .$kind, found $n"
+for table in stairs bumpy steps test_map; do
+  for kind in md tex csv; do
+    [[ -s $dir/table_$table.$kind ]] || fail "table_$table.$kind is missing or empty"
+  done
 done
+[[ -s $dir/completion_rates.csv ]] || fail "completion_rates.csv is missing or empty"
 grep -q '\\begin{tabular}' "$dir"/*.tex || fail "no LaTeX tabular"
 echo "check_report: $dir: README, $n_csv CSV tables and $(ls "$dir"/*.png 2>/dev/null | wc -l) plots OK"

@@ -20,7 +20,7 @@ rows:
   difficulty_scales: [0.5, 1.0]
   velocities_mps: [0.75, 1.75]
 test_map:
-  terrain_file: artifacts/terrain/test_map.h5
+  terrain_file: artifacts/terrain/test_map_eval.h5  # held out: train-high trains on test_map.h5
   policies: [mtac, generalist, bumpy_expert, stairs_expert, steps_expert]
   velocities_mps: [1.0]
 trial:

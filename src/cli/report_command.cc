@@ -69,6 +69,7 @@ void AddReportCommand(CLI::App& app) {
       std::printf("report: %s is up to date\n", o->out.c_str());
       return;
     }
+    std::filesystem::remove(stamp);  // a failed run must not leave a stamp beside mixed files
     const auto s = stages::RunReport(*o);
     stamp_file::WriteAtomically(stamp, fingerprint());
     std::printf("report: %lld trials in %lld cells; wrote %zu files to %s (see %s)\n",

@@ -54,8 +54,8 @@ void AddTrainExpertCommand(CLI::App& app) {
     if (!options->resume && !options->force) {
       // Stage skipping: an up-to-date policy is kept; an unfinished run of the same config is
       // continued.
-      FreshnessCheck check =
-          CheckFreshness(run.out, stages::TrainExpertHeader(config, yaml, /*complete=*/true));
+      FreshnessCheck check = CheckFreshness(
+          run.out, stages::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1));
       // A finished run of a smaller budget is continued to this one's train.max_iterations.
       if (check.freshness == Freshness::kUpToDate &&
           h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <

@@ -54,8 +54,8 @@ void AddTrainHighCommand(CLI::App& app) {
     run.resume = options->resume;
     if (!options->resume && !options->force) {
       // Stage skipping, as train-expert: keep an up-to-date policy, continue an unfinished run.
-      FreshnessCheck check =
-          CheckFreshness(run.out, stages::TrainHighHeader(config, yaml, /*complete=*/true));
+      FreshnessCheck check = CheckFreshness(
+          run.out, stages::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1));
       if (check.freshness == Freshness::kUpToDate &&
           h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <
               config.train.max_iterations)

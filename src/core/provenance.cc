@@ -48,6 +48,13 @@ std::string FingerprintOf(const ArtifactHeader& header,
 
 }  // namespace
 
+std::string PublishedFingerprint(const std::string& identity_fingerprint,
+                                 const ArtifactHeader& header) {
+  if (header.progress < 0 && header.complete) return identity_fingerprint;
+  return Sha256Hex(identity_fingerprint + "\nprogress " + std::to_string(header.progress) +
+                   "\ncomplete " + (header.complete ? "1" : "0") + "\n");
+}
+
 std::string ArtifactFingerprint(const ArtifactHeader& header) {
   std::vector<std::string> inputs;
   for (const auto& input : header.inputs) inputs.push_back(InputFingerprint(input));
@@ -76,7 +83,9 @@ void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header) {
   writer.SetAttribute("/", "input_paths", paths);
   writer.SetAttribute("/", "input_sha256", hashes);
   writer.SetAttribute("/", "input_fingerprints", fingerprints);
-  writer.SetAttribute("/", "fingerprint", FingerprintOf(header, fingerprints));
+  const std::string identity = FingerprintOf(header, fingerprints);
+  writer.SetAttribute("/", "identity_fingerprint", identity);
+  writer.SetAttribute("/", "fingerprint", PublishedFingerprint(identity, header));
   writer.SetAttribute("/", "complete", int64_t{header.complete ? 1 : 0});
 }
 

@@ -3,7 +3,7 @@
 //   schema (e.g. "mtac.terrain"), schema_version, stage, stage_version, mtac_version, git_commit,
 //   git_dirty (0/1), config_yaml (the fully resolved config), seed, created_utc (ISO 8601),
 //   input_paths and input_sha256 (one entry per input artifact, in the same order),
-//   input_fingerprints, fingerprint, complete (0/1).
+//   input_fingerprints, identity_fingerprint, fingerprint, complete (0/1).
 // stage_version changes when the meaning of a stage's output changes (not with every commit), so
 // an artifact stays valid across unrelated commits.
 //
@@ -45,6 +45,9 @@ struct ArtifactHeader {
   // its budget keys, so a run can be extended by resuming it.
   std::string identity_yaml;
   bool complete = true;  // false for the checkpoints of an unfinished training run
+  // Training iterations done (-1: not a training artifact). Part of the published fingerprint,
+  // so a checkpoint, the finished policy and an extended run differ for the stages downstream.
+  int64_t progress = -1;
 };
 
 struct Provenance {
@@ -62,8 +65,13 @@ struct Provenance {
   std::vector<std::string> input_sha256;
 };
 
-// The fingerprint of an artifact with this header (its inputs must exist).
+// The identity fingerprint of an artifact with this header (its inputs must exist): what a stage
+// compares to decide whether its own output is up to date. Written as `identity_fingerprint`.
 std::string ArtifactFingerprint(const ArtifactHeader& header);
+// The published fingerprint (attribute `fingerprint`, what downstream stages see as this input's
+// identity): the identity fingerprint, plus progress and completeness for training artifacts.
+std::string PublishedFingerprint(const std::string& identity_fingerprint,
+                                 const ArtifactHeader& header);
 // The fingerprint of an input: an mtac artifact's `fingerprint` attribute, otherwise (any other
 // file, such as a URDF, or an artifact from before fingerprints) the SHA-256 of its bytes.
 std::string InputFingerprint(const std::filesystem::path& path);

@@ -15,7 +15,10 @@ FreshnessCheck CheckFreshness(const std::filesystem::path& out, const ArtifactHe
     const h5::Reader reader(out);
     if (!reader.HasAttribute("/", "fingerprint"))
       return {Freshness::kStale, "written before fingerprints were recorded"};
-    recorded = reader.GetStringAttribute("/", "fingerprint");
+    // Files stamped before identity fingerprints existed carry the identity as `fingerprint`.
+    recorded = reader.GetStringAttribute("/", reader.HasAttribute("/", "identity_fingerprint")
+                                                  ? "identity_fingerprint"
+                                                  : "fingerprint");
     complete = reader.HasAttribute("/", "complete") && reader.GetIntAttribute("/", "complete") == 1;
   } catch (const Error&) {
     return {Freshness::kMissing, "the existing file is not a readable artifact"};

@@ -49,6 +49,18 @@ std::string SweepConfig::Validate() const {
       return key + ": '" + test_map.policies[i] +
              "' has a per-terrain file ({terrain}); the test map needs one policy file";
   }
+  auto repeated = [](const auto& list) {
+    for (size_t i = 0; i < list.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (list[i] == list[j]) return true;
+    return false;
+  };
+  if (repeated(rows.policies)) return "rows.policies: a policy is listed twice";
+  if (repeated(rows.terrain_types)) return "rows.terrain_types: a type is listed twice";
+  if (repeated(rows.difficulty_scales)) return "rows.difficulty_scales: a scale is listed twice";
+  if (repeated(rows.velocities_mps)) return "rows.velocities_mps: a speed is listed twice";
+  if (repeated(test_map.policies)) return "test_map.policies: a policy is listed twice";
+  if (repeated(test_map.velocities_mps)) return "test_map.velocities_mps: a speed is listed twice";
   if (rows.terrain_file.empty()) return "rows.terrain_file: expected a terrain file";
   if (test_map.terrain_file.empty()) return "test_map.terrain_file: expected a terrain file";
   return "";

@@ -20,9 +20,9 @@ int DurationSteps(const ControllerConfig& config, float u, double dt_s) {
 
 void DecodeDecision(const ControllerConfig& config, std::span<const float> action, int num_experts,
                     double dt_s, Decision& decision) {
-  ThrowUnless(static_cast<int>(action.size()) == NumHighLevelActions(config, num_experts),
-              "DecodeDecision: high-level action of size " + std::to_string(action.size()) +
-                  ", expected " + std::to_string(NumHighLevelActions(config, num_experts)));
+  if (static_cast<int>(action.size()) != NumHighLevelActions(config, num_experts))
+    throw Error("DecodeDecision: high-level action of size " + std::to_string(action.size()) +
+                ", expected " + std::to_string(NumHighLevelActions(config, num_experts)));
   decision.confidences.resize(num_experts);
   decision.weights.resize(num_experts);
   int best = 0;

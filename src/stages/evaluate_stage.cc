@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "core/rng.h"
 #include "env/evaluation_config.h"
@@ -155,7 +156,7 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
     const terrain::Course& c = map->courses[t.course];
     const double limit_s =
         config.trial.time_budget_factor * (c.finish_x_m - c.start_m[0]) / t.velocity_mps;
-    limit_steps[j] = static_cast<long>(std::ceil(limit_s / dt_s));
+    limit_steps[j] = static_cast<long>(std::ceil(limit_s / dt_s - 1e-9));
     max_limit_s = std::max(max_limit_s, limit_steps[j] * dt_s);
   }
   env::EnvConfig env_config = env::EvaluationEnvConfig(low.env, n, max_limit_s, first.terrain_file);
@@ -191,6 +192,7 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
   std::vector<double> joint_pos(nd), joint_target(nd);
   std::vector<double> sum_vx(n), sum_vy(n), sum_w(n), sum_v(n);
   std::vector<long> live_steps(n);
+  std::vector<env::Command> applied(n);
   int undecided = n;
   environment.GetObservations(obs);
   const double lookahead_m = config.trial.lookahead_m;
@@ -204,6 +206,7 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
         const double heading = std::atan2(0.5 * (c.y_min_m + c.y_max_m) - y_m, lookahead_m);
         environment.SetFixedCommand(j, env::Command{t.velocity_mps, 0.0, 0.0, heading}, true);
       }
+    for (int j = 0; j < n; ++j) applied[j] = environment.command(j);
     driver->Act(environment, obs, actions);
     environment.Step(actions, {obs, rewards, dones, time_outs});
     for (int j = 0; j < n; ++j) {
@@ -216,7 +219,7 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
         const Eigen::Matrix3d R = sim::q_GB(d).normalized().toRotationMatrix();
         const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d),
                               w = R.transpose() * sim::w_GB_G(d);
-        const env::Command& cmd = environment.command(j);
+        const env::Command& cmd = applied[j];  // the command the policy acted on
         sum_vx[j] += std::abs(v.x() - cmd.lin_vel_x_mps);
         sum_vy[j] += std::abs(v.y());
         sum_w[j] += std::abs(w.z() - cmd.ang_vel_yaw_rad_per_s);
@@ -356,12 +359,23 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
   if (!rows_used) effective.rows.policies.clear();
   if (!map_used) effective.test_map.policies.clear();
   const std::vector<TrialSpec> specs = PlanTrials(effective, maps);
+  if (specs.empty())
+    throw Error(
+        "evaluate: the sweep plans no trials (rows.terrain_types, "
+        "rows.difficulty_scales, rows.velocities_mps or test_map.velocities_mps is empty)");
 
   // Every policy file loads (schema, sizes, experts) before any trial runs.
   const std::vector<std::string> policy_files = PolicyFilesOf(config);
   for (const std::string& f : policy_files) {
     if (!std::filesystem::exists(f))
       throw Error("evaluate: policy file " + f + " does not exist (policies.file)");
+    {
+      const h5::Reader reader(f);
+      if (reader.HasAttribute("/", "complete") && reader.GetIntAttribute("/", "complete") != 1)
+        throw Error("evaluate: policy file " + f +
+                    " is an unfinished training run; finish it (the same train command resumes "
+                    "it) before evaluating");
+    }
     LoadPolicyDriver(f, 1);
   }
   std::vector<std::string> family_names;

@@ -21,10 +21,18 @@ LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
   for (const std::string& expert : policy.config.experts) {
     if (!std::filesystem::exists(expert))
       throw Error(path.string() + ": expert policy file " + expert + " not found");
-    for (size_t k = 0; k < provenance.input_paths.size(); ++k)
-      if (provenance.input_paths[k] == expert && Sha256File(expert) != provenance.input_sha256[k])
+    // The expert must be the one trained with: the same published fingerprint (config, inputs,
+    // iterations), whatever its time stamps.
+    const std::vector<std::string> recorded =
+        reader.HasAttribute("/", "input_fingerprints")
+            ? reader.GetStringsAttribute("/", "input_fingerprints")
+            : provenance.input_sha256;
+    const bool by_fingerprint = reader.HasAttribute("/", "input_fingerprints");
+    for (size_t k = 0; k < provenance.input_paths.size() && k < recorded.size(); ++k)
+      if (provenance.input_paths[k] == expert &&
+          (by_fingerprint ? InputFingerprint(expert) : Sha256File(expert)) != recorded[k])
         throw Error(path.string() + ": expert policy file " + expert +
-                    " has changed since the high-level policy was trained (SHA-256 differs); "
+                    " has changed since the high-level policy was trained (fingerprint differs); "
                     "retrain it with train-high");
     paths.emplace_back(expert);
   }

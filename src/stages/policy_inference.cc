@@ -10,8 +10,12 @@ PolicyInference::PolicyInference(const rl::ActorCritic& model, int max_rows)
 void PolicyInference::Act(const float* observations, int rows, float* actions) {
   const int obs_size = model_.shape().observation_size;
   const int act_size = model_.action_size();
-  for (int first = 0; first < rows; first += workspace_.max_rows()) {
-    const int n = std::min(workspace_.max_rows(), rows - first);
+  // One row at a time: Eigen takes another code path (GEMV) for a single row than for a block
+  // (blocked GEMM, with its own treatment of leftover rows), so a batched product would make a
+  // robot's action depend, in its last bits, on how many robots share the batch and where it sits
+  // in it; evaluation trials would then change with the sweep's size.
+  for (int first = 0; first < rows; ++first) {
+    const int n = 1;
     model_.actor().Forward(
         model_.params(),
         rl::ConstMatrixMap(observations + static_cast<size_t>(first) * obs_size, n, obs_size),

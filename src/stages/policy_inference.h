@@ -1,6 +1,7 @@
 #pragma once
-// Deterministic inference of a trained policy: the actor mean for a batch of observations, one
-// matrix product per layer, buffers allocated once.
+// Deterministic inference of a trained policy: the actor mean for a batch of observations,
+// computed row by row so that each row's result is bit-identical whatever the batch size and the
+// row's position in it; buffers allocated once.
 
 #include "rl/actor_critic.h"
 #include "rl/mlp.h"

@@ -109,7 +109,7 @@ void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
 }  // namespace
 
 ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
-                                 bool complete) {
+                                 bool complete, int64_t iteration) {
   ArtifactHeader h{kPolicySchema,
                    kPolicySchemaVersion,
                    "train-expert",
@@ -123,6 +123,7 @@ ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::str
   identity.train = {};
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
+  h.progress = iteration;
   return h;
 }
 
@@ -157,7 +158,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
 
   const auto save = [&](bool complete) {
     h5::Writer w(options.out);
-    WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete));
+    WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete, runner.iteration()));
     w.SetAttribute("/", "name", config.name);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(environment.observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));

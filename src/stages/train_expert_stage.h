@@ -33,7 +33,7 @@ struct TrainExpertSummary {
 // terrain file). The training budget (train.*) is not part of its identity, so a finished run can
 // be extended by resuming it with a larger max_iterations.
 ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
-                                 bool complete);
+                                 bool complete, int64_t iteration);
 
 TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
                                   const TrainExpertOptions& options);

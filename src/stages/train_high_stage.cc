@@ -634,7 +634,7 @@ void HighLevelTrainer::Load(const h5::Reader& r) {
 }  // namespace
 
 ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
-                               bool complete) {
+                               bool complete, int64_t iteration) {
   ArtifactHeader h{kHighPolicySchema,
                    kHighPolicySchemaVersion,
                    "train-high",
@@ -649,6 +649,7 @@ ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string&
   identity.train = {};
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
+  h.progress = iteration;
   return h;
 }
 
@@ -673,7 +674,7 @@ TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& 
   }
   const auto save = [&](bool complete) {
     h5::Writer w(options.out);
-    WriteProvenance(w, TrainHighHeader(config, config_yaml, complete));
+    WriteProvenance(w, TrainHighHeader(config, config_yaml, complete, trainer.iteration()));
     w.SetAttribute("/", "name", config.name);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(trainer.high_observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(trainer.high_action_size()));

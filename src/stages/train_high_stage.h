@@ -35,7 +35,7 @@ struct TrainHighSummary {
 // then the terrain files). train.* is not part of its identity, so a finished run can be
 // extended by resuming it with a larger max_iterations.
 ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
-                               bool complete);
+                               bool complete, int64_t iteration);
 
 TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options);

@@ -136,6 +136,33 @@ TEST_CASE("evaluate results do not depend on the thread count", "[stages][evalua
         b.ReadArray<float>("/rollouts/joint_pos_rad").data);
 }
 
+TEST_CASE("a trial's result does not depend on how many trials share its batch",
+          "[stages][evaluate]") {
+  Fixture f;
+  EvaluateOptions o;
+  o.quiet = true;
+  auto sweep = f.Sweep();
+  sweep.rows.policies = {"generalist"};
+  sweep.rows.terrain_types = {"bumpy"};
+  sweep.rows.difficulty_scales = {1.0};
+  sweep.trial.time_budget_factor = 0.2;
+  sweep.rows.num_trials = 1;
+  o.out = f.dir / "alone.h5";
+  RunEvaluate(sweep, "", o);
+  sweep.rows.num_trials = 5;
+  o.out = f.dir / "among.h5";
+  RunEvaluate(sweep, "", o);
+  const mtac::h5::Reader alone(f.dir / "alone.h5"), among(f.dir / "among.h5");
+  const auto n0 = alone.ReadArray<int64_t>("/trials/rollout_length").data[0];
+  const auto a = alone.ReadArray<float>("/rollouts/joint_pos_rad").data;
+  const auto b = among.ReadArray<float>("/rollouts/joint_pos_rad").data;
+  REQUIRE(static_cast<int64_t>(b.size()) >= n0 * 12);
+  CHECK(std::vector<float>(a.begin(), a.begin() + n0 * 12) ==
+        std::vector<float>(b.begin(), b.begin() + n0 * 12));
+  CHECK(alone.ReadArray<double>("/trials/distance_m").data[0] ==
+        among.ReadArray<double>("/trials/distance_m").data[0]);
+}
+
 TEST_CASE("a sweep naming a missing policy or terrain fails before any trial",
           "[stages][evaluate]") {
   Fixture f;
