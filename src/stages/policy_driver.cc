@@ -19,6 +19,13 @@ class SinglePolicyDriver final : public PolicyDriver {
   void ResetEpisode(int) override {}
   void Act(const env::LocomotionEnv& env, std::span<const float> observations,
            std::span<float> actions) override {
+    if (env.observation_size() != policy_.observation_size ||
+        env.action_size() != policy_.action_size)
+      throw Error(policy_.path.string() + ": the policy's observation and action sizes (" +
+                  std::to_string(policy_.observation_size) + ", " +
+                  std::to_string(policy_.action_size) + ") differ from its environment's (" +
+                  std::to_string(env.observation_size()) + ", " +
+                  std::to_string(env.action_size()) + ")");
     inference_.Act(observations.data(), env.num_envs(), actions.data());
   }
 
