@@ -7,8 +7,7 @@
 #include <memory>
 
 #include "cli/config_options.h"
-#include "core/hdf5_file.h"
-#include "core/up_to_date.h"
+#include "cli/training_freshness.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
@@ -52,24 +51,12 @@ void AddTrainExpertCommand(CLI::App& app) {
                   : options->out;
     run.resume = options->resume;
     if (!options->resume && !options->force) {
-      // Stage skipping: an up-to-date policy is kept; an unfinished run of the same config is
-      // continued.
-      FreshnessCheck check = CheckFreshness(
-          run.out, stages::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1));
-      // A finished run of a smaller budget is continued to this one's train.max_iterations.
-      if (check.freshness == Freshness::kUpToDate &&
-          h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <
-              config.train.max_iterations)
-        check.freshness = Freshness::kIncomplete;
-      if (check.freshness == Freshness::kUpToDate) {
-        std::printf("train-expert: %s is up to date\n", run.out.c_str());
-        return;
-      }
-      if (check.freshness == Freshness::kIncomplete) {
-        std::printf("train-expert: %s is an unfinished run of this config; resuming it\n",
-                    run.out.c_str());
-        run.resume = true;
-      }
+      const TrainingStart start = DecideTrainingStart(
+          "train-expert", run.out,
+          stages::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
+          config.train.max_iterations);
+      if (start == TrainingStart::kSkip) return;
+      run.resume = start == TrainingStart::kResume;
     }
     run.num_threads = options->threads;
     run.quiet = options->quiet;

@@ -7,8 +7,7 @@
 #include <memory>
 
 #include "cli/config_options.h"
-#include "core/hdf5_file.h"
-#include "core/up_to_date.h"
+#include "cli/training_freshness.h"
 #include "stages/train_high_stage.h"
 
 namespace mtac::cli {
@@ -53,22 +52,12 @@ void AddTrainHighCommand(CLI::App& app) {
                   : options->out;
     run.resume = options->resume;
     if (!options->resume && !options->force) {
-      // Stage skipping, as train-expert: keep an up-to-date policy, continue an unfinished run.
-      FreshnessCheck check = CheckFreshness(
-          run.out, stages::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1));
-      if (check.freshness == Freshness::kUpToDate &&
-          h5::Reader(run.out).ReadScalar<int64_t>("/progress/iteration") <
-              config.train.max_iterations)
-        check.freshness = Freshness::kIncomplete;
-      if (check.freshness == Freshness::kUpToDate) {
-        std::printf("train-high: %s is up to date\n", run.out.c_str());
-        return;
-      }
-      if (check.freshness == Freshness::kIncomplete) {
-        std::printf("train-high: %s is an unfinished run of this config; resuming it\n",
-                    run.out.c_str());
-        run.resume = true;
-      }
+      const TrainingStart start = DecideTrainingStart(
+          "train-high", run.out,
+          stages::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
+          config.train.max_iterations);
+      if (start == TrainingStart::kSkip) return;
+      run.resume = start == TrainingStart::kResume;
     }
     run.num_threads = options->threads;
     run.quiet = options->quiet;
