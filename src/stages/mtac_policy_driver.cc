@@ -1,6 +1,7 @@
 #include "stages/mtac_policy_driver.h"
 
 #include <algorithm>
+#include <string>
 
 #include "core/error.h"
 
@@ -22,6 +23,14 @@ MtacPolicyDriver::MtacPolicyDriver(LoadedHighPolicy policy, int num_robots)
 
 void MtacPolicyDriver::Act(const env::LocomotionEnv& env, std::span<const float> observations,
                            std::span<float> actions) {
+  // The experts were checked to share their sizes when loaded, so the first stands for all.
+  const LoadedPolicy& expert = policy_.experts->policies.front();
+  if (env.observation_size() != expert.observation_size || env.action_size() != expert.action_size)
+    throw Error(policy_.path.string() + ": its experts' observation and action sizes (" +
+                std::to_string(expert.observation_size) + ", " +
+                std::to_string(expert.action_size) + ") differ from the environment's (" +
+                std::to_string(env.observation_size()) + ", " + std::to_string(env.action_size()) +
+                ")");
   const std::vector<int>& due = controller_.FindDueRobots(env, observations);
   const int obs_size = controller_.high_observation_size();
   const int act_size = controller_.high_action_size();

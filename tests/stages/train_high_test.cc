@@ -254,6 +254,20 @@ TEST_CASE("A high-level policy drives evaluate and play through PolicyDriver",
     CHECK(driver->expert_weights(i).size() == 2);
     CHECK(driver->remaining_decision_steps(i) >= 1);
   }
+  // An environment whose observation differs from the experts' (height samples added) is refused.
+  {
+    const LoadedHighPolicy loaded = LoadHighPolicy(high);
+    const ExpertSet& experts = *loaded.experts;
+    auto env_config =
+        mtac::env::EvaluationEnvConfig(experts.low_level_config().env, 3, 5.0, "plane");
+    env_config.observations.measure_heights = true;
+    mtac::env::LocomotionEnv perceptive(env_config, plane.model, nullptr, 1, 1);
+    perceptive.Reset();
+    std::vector<float> wide(3 * static_cast<size_t>(perceptive.observation_size()));
+    perceptive.GetObservations(wide);
+    CHECK_THROWS_WITH(driver->Act(perceptive, wide, actions),
+                      Catch::Contains("differ from the environment's"));
+  }
   PlayOptions o;
   o.policy = high;
   o.duration_s = 0.2;
