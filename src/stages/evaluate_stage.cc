@@ -197,7 +197,10 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
   environment.GetObservations(obs);
   const double lookahead_m = config.trial.lookahead_m;
   for (long step = 1; undecided > 0; ++step) {
-    if (lookahead_m > 0.0)  // steer toward the centre line (obs already hold the old command)
+    // The command in `obs` (its yaw rate from the last step's heading target), before steering
+    // sets the next heading target, which the environment turns into a yaw rate in Step().
+    for (int j = 0; j < n; ++j) applied[j] = environment.command(j);
+    if (lookahead_m > 0.0)  // steer toward the centre line
       for (int j = 0; j < n; ++j) {
         if (judges[j].decided()) continue;
         const TrialSpec& t = specs[indices[j]];
@@ -206,7 +209,6 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
         const double heading = std::atan2(0.5 * (c.y_min_m + c.y_max_m) - y_m, lookahead_m);
         environment.SetFixedCommand(j, env::Command{t.velocity_mps, 0.0, 0.0, heading}, true);
       }
-    for (int j = 0; j < n; ++j) applied[j] = environment.command(j);
     driver->Act(environment, obs, actions);
     environment.Step(actions, {obs, rewards, dones, time_outs});
     for (int j = 0; j < n; ++j) {

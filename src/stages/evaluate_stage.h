@@ -14,7 +14,7 @@ namespace mtac::stages {
 
 inline constexpr char kEvaluationSchema[] = "mtac.evaluation";
 inline constexpr int64_t kEvaluationSchemaVersion = 1;
-inline constexpr int64_t kEvaluateStageVersion = 1;
+inline constexpr int64_t kEvaluateStageVersion = 2;  // 2: commands logged as observed
 
 struct EvaluateOptions {
   std::filesystem::path out;  // artifacts/eval/NAME.h5

@@ -163,6 +163,38 @@ TEST_CASE("a trial's result does not depend on how many trials share its batch",
         among.ReadArray<double>("/trials/distance_m").data[0]);
 }
 
+TEST_CASE("with look-ahead steering the logged command is the yaw rate the policy observed",
+          "[stages][evaluate]") {
+  Fixture f;
+  EvaluateOptions o;
+  o.quiet = true;
+  auto sweep = f.Sweep();
+  sweep.rows.policies = {"generalist"};
+  sweep.rows.terrain_types = {"bumpy"};
+  sweep.rows.difficulty_scales = {0.5};
+  sweep.rows.num_trials = 4;
+  sweep.trial.time_budget_factor = 0.1;
+  sweep.trial.rollout_stride_steps = 1;
+  sweep.trial.start_jitter_y_m = 0.5;
+  sweep.trial.lookahead_m = 4.0;
+  o.out = f.dir / "steered.h5";
+  RunEvaluate(sweep, "", o);
+  const mtac::h5::Reader r(o.out);
+  const auto y0 = r.ReadArray<double>("/trials/start_y_offset_m").data;
+  const auto offset = r.ReadArray<int64_t>("/trials/rollout_offset").data;
+  const auto length = r.ReadArray<int64_t>("/trials/rollout_length").data;
+  const auto command = r.ReadArray<float>("/rollouts/command").data;  // (samples x 3)
+  for (size_t i = 0; i < y0.size(); ++i) {
+    REQUIRE(length[i] >= 2);
+    // Step 1 acts on the reset command (no yaw rate); step 2 on the heading controller's answer
+    // to the first look-ahead target, which turns the robot back toward the centre line:
+    // 0.5 * atan2(-y0, 4 m) with the robot still facing +x (the tiny policy hardly moves).
+    CHECK(command[3 * offset[i] + 2] == 0.0f);
+    const float yaw_rate = command[3 * (offset[i] + 1) + 2];
+    CHECK(yaw_rate == Approx(0.5 * std::atan2(-y0[i], 4.0)).margin(0.02));
+  }
+}
+
 TEST_CASE("a sweep naming a missing policy or terrain fails before any trial",
           "[stages][evaluate]") {
   Fixture f;
