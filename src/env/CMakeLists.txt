@@ -11,6 +11,7 @@ add_library(mtac_env STATIC
   feet_air_time.cc
   locomotion_env.cc
   observations.cc
+  reward_schedule.cc
   rewards.cc
   terrain_curriculum.cc)
 target_link_libraries(mtac_env PUBLIC mtac_env_api mtac_core mtac_sim mtac_terrain)

@@ -75,6 +75,8 @@ class LocomotionEnv final : public VecEnv {
   void SaveState(h5::Writer& writer, const std::string& group) const;
   void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
+  // Replaces the reward scales from the next step on (a reward curriculum; env/reward_schedule.h).
+  void SetRewardScales(const RewardScales& scales) { config_.rewards.scales = scales; }
   int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }
   // The terrain the robots walk on; null on the plane.

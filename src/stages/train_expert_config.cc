@@ -13,7 +13,7 @@ std::string TrainExpertConfig::Validate() const {
     return "sim.default_joint_pos_rad: expected one value per entry of sim.joint_names";
   if (env.init_state.joint_pos_scale[0] > env.init_state.joint_pos_scale[1])
     return "env.init_state.joint_pos_scale: expected [low, high] with low <= high";
-  return "";
+  return env::ValidateRewardSchedule(reward_schedule, "reward_schedule");
 }
 
 }  // namespace mtac::stages

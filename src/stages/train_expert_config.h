@@ -6,9 +6,12 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "core/config.h"
 #include "env/env_config.h"
+#include "env/reward_schedule.h"
 #include "rl/ppo_config.h"
 #include "sim/sim_config.h"
 
@@ -31,6 +34,8 @@ struct TrainExpertConfig {
   env::EnvConfig env;
   rl::PpoConfig ppo;
   TrainSchedule train;
+  // Reward scales that change with the iteration (env/reward_schedule.h); empty: fixed scales.
+  std::vector<env::RewardScaleRamp> reward_schedule;
   template <class V>
   void Visit(V& v) {
     v("name", name);
@@ -39,6 +44,13 @@ struct TrainExpertConfig {
     v("env", env);
     v("ppo", ppo);
     v("train", train);
+    // Written only when set, so that the YAML (and the fingerprint) of every config without a
+    // schedule is what it was before the key existed.
+    if constexpr (std::is_same_v<V, config::YamlWriter>) {
+      if (!reward_schedule.empty()) v("reward_schedule", reward_schedule);
+    } else {
+      v("reward_schedule", reward_schedule);
+    }
   }
   std::string Validate() const;
 };

@@ -8,6 +8,7 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "env/locomotion_env.h"
+#include "env/reward_schedule.h"
 #include "rl/checkpoint.h"
 #include "rl/on_policy_runner.h"
 #include "sim/robot_model.h"
@@ -174,6 +175,11 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
   const int64_t first = runner.iteration();
   const auto session_start = std::chrono::steady_clock::now();
   while (runner.iteration() < config.train.max_iterations) {
+    // The scales of the iteration about to run (its number in the log is iteration() + 1); a
+    // function of the iteration alone, so that a resumed run continues the same schedule.
+    if (!config.reward_schedule.empty())
+      environment.SetRewardScales(env::ScheduledRewardScales(
+          config.env.rewards.scales, config.reward_schedule, runner.iteration() + 1));
     const rl::IterationStats it = runner.RunIteration();
     const env::EnvStatistics s = environment.TakeStatistics();
     const double wall =

@@ -100,6 +100,44 @@ TEST_CASE("Resuming after k iterations equals the uninterrupted run bit for bit"
         b.ReadArray<float>("/env_state/observations").data);
 }
 
+TEST_CASE("A reward schedule changes the rewards, resumes exactly and leaves old configs alone",
+          "[stages][train_expert][reward_schedule]") {
+  mtac::testing::TempDir dir("train_expert_schedule");
+  // No schedule: the YAML has no reward_schedule key (fingerprints of older policies hold).
+  CHECK(mtac::config::ToYaml(Tiny(1)).find("reward_schedule") == std::string::npos);
+  auto scheduled = [](int iterations) {
+    TrainExpertConfig c = Tiny(iterations);
+    c.env.rewards.scales.feet_air_time = 0.0;
+    c.env.rewards.scales.tracking_lin_vel = 1.0;
+    c.reward_schedule = {{"tracking_lin_vel", 0.0, 3, 3}};  // off from iteration 3
+    return c;
+  };
+  const std::string yaml = mtac::config::ToYaml(scheduled(4));
+  CHECK(yaml.find("reward_schedule") != std::string::npos);
+  CHECK(mtac::config::ToYaml(mtac::config::LoadFromText<TrainExpertConfig>(yaml, "s.yaml")) ==
+        yaml);
+  const auto straight = dir / "straight.h5";
+  const auto resumed = dir / "resumed.h5";
+  Train(scheduled(8), straight, false);
+  Train(scheduled(4), resumed, false);
+  Train(scheduled(8), resumed, true);
+  // Per-term rewards are logged per finished episode (15 steps, 2.5 iterations of 6 steps): the
+  // term's scale is 0 from iteration 3 on, so episodes ending from iteration 6 on have none of it.
+  const auto a = Read<double>(straight, "/log/reward_tracking_lin_vel");
+  REQUIRE(a.size() == 8);
+  CHECK(a[0] + a[1] > 0.0);
+  CHECK(a[6] == 0.0);
+  CHECK(a[7] == 0.0);
+  CHECK(Read<double>(resumed, "/log/reward_tracking_lin_vel") == a);
+  CHECK(Read<float>(straight, "/actor/layer_0/weight") ==
+        Read<float>(resumed, "/actor/layer_0/weight"));
+  CHECK_THROWS_WITH(mtac::config::LoadFromText<TrainExpertConfig>(
+                        "reward_schedule: [{term: nope, scale: 1, start_iteration: 1, "
+                        "end_iteration: 2}]",
+                        "bad.yaml"),
+                    Catch::Contains("reward_schedule[0].term: 'nope' is not a reward term"));
+}
+
 TEST_CASE("Bad input fails before training, naming the file", "[stages][train_expert]") {
   mtac::testing::TempDir dir("train_expert_bad");
   TrainExpertConfig c = Tiny(1);
