@@ -2,6 +2,9 @@
 # (facts sections 2-4: flat reward scales, commands resampled every 4 s, yaw-rate commands) on a
 # plane, with the initial action std lowered to 0.3 (learning_lessons.md: at 1.0 the positive
 # reward clip hides every learning signal).
+# Gait: with the feet-air-time scale fixed at legged_gym's 2.0 (or 5.0) the trot kept 0.15 s
+# swings in training; raised to 10 once the robot walks (iterations 451-651) and trained to 2000
+# iterations, the swings lengthen to 0.25 s (0.27 s at 1 m/s). docs/training.md, "Flat ground".
 name: flat
 seed: 1
 env:
@@ -22,3 +25,7 @@ env:
     push_robots: false
 ppo:
   init_noise_std: 0.3
+reward_schedule:
+  - {term: feet_air_time, scale: 10.0, start_iteration: 451, end_iteration: 651}
+train:
+  max_iterations: 2000  # above every profile's budget: the gait keeps improving to the end
