@@ -92,10 +92,12 @@ all-experiments: build
 # to a target of its own.
 include $(wildcard experiments/*/experiment.mk)
 
-# The flat-ground walking milestone (not part of the paper's tables).
+# The flat-ground walking milestone (not part of the paper's tables); the committed policy ran
+# 2000 iterations at the quick profile (docs/training.md, "Flat ground").
+FLAT_ITERATIONS := $(if $(filter quick,$(PROFILE)),--set train.max_iterations=2000,)
 flat: build
 	$(MTAC) train-expert --config configs/experts/flat.yaml --profile $(PROFILE) \
-	  --out $(POLICY_DIR)/flat$(SUFFIX).h5 $(STAGE_FLAGS)
+	  $(FLAT_ITERATIONS) --out $(POLICY_DIR)/flat$(SUFFIX).h5 $(STAGE_FLAGS)
 
 # The whole chain at the smoke profile (seconds per stage), checked for every expected output.
 smoke-chain: build

@@ -1,8 +1,10 @@
 #include "env/reward_schedule.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 
+#include "core/error.h"
 #include "env/rewards.h"
 
 namespace mtac::env {
@@ -33,6 +35,8 @@ std::string ValidateRewardSchedule(const std::vector<RewardScaleRamp>& ramps,
       return at + ".term: '" + ramps[i].term + "' is not a reward term (expected one of " + names +
              ")";
     }
+    if (!std::isfinite(ramps[i].scale))
+      return at + ".scale: expected the term's scale at end_iteration (a finite number)";
     if (ramps[i].end_iteration < ramps[i].start_iteration)
       return at + ".end_iteration: expected at least start_iteration (" +
              std::to_string(ramps[i].start_iteration) + "), got " +
@@ -46,7 +50,8 @@ RewardScales ScheduledRewardScales(const RewardScales& base,
   RewardScales scales = base;
   for (const RewardScaleRamp& ramp : ramps) {
     double* value = FindScale(scales, ramp.term);
-    if (!value || iteration < ramp.start_iteration) continue;
+    if (!value) throw Error("reward_schedule: '" + ramp.term + "' is not a reward term");
+    if (iteration < ramp.start_iteration) continue;
     const long span = ramp.end_iteration - ramp.start_iteration;
     const double fraction =
         span == 0 ? 1.0

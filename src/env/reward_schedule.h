@@ -6,6 +6,7 @@
 // training log (the first is 1). Ramps apply in list order, so a later ramp of the same term
 // starts from where the earlier one left it.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,9 @@
 namespace mtac::env {
 
 struct RewardScaleRamp {
-  std::string term;         // a reward term name, e.g. feet_air_time
-  double scale = 0.0;       // reached at end_iteration and held afterwards
-  int start_iteration = 1;  // the scale before it is unchanged
+  std::string term;  // a reward term name, e.g. feet_air_time
+  double scale = std::numeric_limits<double>::quiet_NaN();  // required: reached at end_iteration
+  int start_iteration = 1;                                  // the scale before it is unchanged
   int end_iteration = 1;
   template <class V>
   void Visit(V& v) {
@@ -32,7 +33,8 @@ struct RewardScaleRamp {
 std::string ValidateRewardSchedule(const std::vector<RewardScaleRamp>& ramps,
                                    const std::string& key);
 
-// The scales in force during `iteration` (1-based).
+// The scales in force during `iteration` (1-based); throws mtac::Error for a term that is not a
+// reward term (a schedule built in code without ValidateRewardSchedule).
 RewardScales ScheduledRewardScales(const RewardScales& base,
                                    const std::vector<RewardScaleRamp>& ramps, long iteration);
 

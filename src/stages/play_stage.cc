@@ -92,8 +92,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
   std::vector<Eigen::Vector3d> last_alive_position = start;
   double sum_vx = 0, sum_v = 0, sum_w = 0;
   long count = 0;
+  std::vector<env::Command> applied(n);
   environment.GetObservations(obs);
   for (int t = 0; t < steps; ++t) {
+    // The commands in `obs`: with --heading, Step() turns the heading into the next yaw rate.
+    for (int i = 0; i < n; ++i) applied[i] = environment.command(i);
     driver->Act(environment, obs, actions);
     for (int i = 0; i < n && num_experts > 0; ++i) {
       active_expert[static_cast<size_t>(t) * n + i] = driver->active_expert(i);
@@ -115,11 +118,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
       const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d), w = R.transpose() * sim::w_GB_G(d);
       sum_vx += std::abs(v.x() - command.lin_vel_x_mps);
       sum_v += std::hypot(v.x() - command.lin_vel_x_mps, v.y() - command.lin_vel_y_mps);
-      sum_w += std::abs(w.z() - environment.command(i).ang_vel_yaw_rad_per_s);  // as applied
+      sum_w += std::abs(w.z() - applied[i].ang_vel_yaw_rad_per_s);
       ++count;
       last_alive_position[i] = sim::p_GB_G(d);
     }
-    recorder.Record(environment, alive);
+    recorder.Record(environment, applied, alive);
   }
 
   PlaySummary s;

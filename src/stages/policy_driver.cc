@@ -14,11 +14,17 @@ namespace {
 class SinglePolicyDriver final : public PolicyDriver {
  public:
   SinglePolicyDriver(LoadedPolicy policy, int num_robots)
-      : policy_(std::move(policy)), inference_(*policy_.model, num_robots) {}
+      : policy_(std::move(policy)),
+        num_robots_(num_robots),
+        inference_(*policy_.model, num_robots) {}
   const TrainExpertConfig& low_level_config() const override { return policy_.config; }
   void ResetEpisode(int) override {}
   void Act(const env::LocomotionEnv& env, std::span<const float> observations,
            std::span<float> actions) override {
+    if (env.num_envs() != num_robots_)
+      throw Error(policy_.path.string() + ": the driver was built for " +
+                  std::to_string(num_robots_) + " robots, the environment has " +
+                  std::to_string(env.num_envs()));
     if (env.observation_size() != policy_.observation_size ||
         env.action_size() != policy_.action_size)
       throw Error(policy_.path.string() + ": the policy's observation and action sizes (" +
@@ -31,6 +37,7 @@ class SinglePolicyDriver final : public PolicyDriver {
 
  private:
   LoadedPolicy policy_;
+  int num_robots_;
   PolicyInference inference_;
 };
 

@@ -21,7 +21,9 @@ RolloutRecorder::RolloutRecorder(int num_robots, int num_dofs, int num_feet, int
   alive_.reserve(n);
 }
 
-void RolloutRecorder::Record(const env::LocomotionEnv& env, const std::vector<uint8_t>& alive) {
+void RolloutRecorder::Record(const env::LocomotionEnv& env,
+                             const std::vector<env::Command>& applied,
+                             const std::vector<uint8_t>& alive) {
   if (num_steps_ >= max_steps_) throw Error("rollout recorder: more steps than reserved");
   const auto& model = env.batch().model();
   for (int i = 0; i < num_robots_; ++i) {
@@ -39,7 +41,7 @@ void RolloutRecorder::Record(const env::LocomotionEnv& env, const std::vector<ui
       joint_target_.push_back(d.joint_target_rad[model.dof_joint[k]]);
       torque_.push_back(env.torques(i)[k]);
     }
-    const env::Command& c = env.command(i);
+    const env::Command& c = applied[i];
     command_.insert(command_.end(), {c.lin_vel_x_mps, c.lin_vel_y_mps, c.ang_vel_yaw_rad_per_s});
     for (int f = 0; f < num_feet_; ++f) contact_.push_back(env.foot_contacts(i)[f]);
     alive_.push_back(alive[i]);

@@ -14,8 +14,11 @@ namespace mtac::stages {
 class RolloutRecorder {
  public:
   RolloutRecorder(int num_robots, int num_dofs, int num_feet, int max_steps);
-  // Appends the state of every robot after a step; `alive[i]` = 0 once robot i's trial ended.
-  void Record(const env::LocomotionEnv& env, const std::vector<uint8_t>& alive);
+  // Appends the state of every robot after a step and the command each acted on in that step
+  // (`applied`, read before the step: a heading command's yaw rate changes inside Step());
+  // `alive[i]` = 0 once robot i's trial ended.
+  void Record(const env::LocomotionEnv& env, const std::vector<env::Command>& applied,
+              const std::vector<uint8_t>& alive);
   int num_steps() const { return num_steps_; }
   // Foot contact of robot `i`, foot `f` at step `t`.
   bool contact(int t, int i, int f) const;

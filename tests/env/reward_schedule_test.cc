@@ -51,6 +51,12 @@ TEST_CASE("Unknown terms and reversed ramps are rejected, naming the entry",
       {{"feet_air_time", 5.0, 10, 20}, {"air_time", 1.0, 1, 2}}, "reward_schedule");
   CHECK_THAT(unknown, Catch::Contains("reward_schedule[1].term: 'air_time' is not a reward term"));
   CHECK_THAT(unknown, Catch::Contains("feet_air_time"));
+  RewardScaleRamp no_scale;
+  no_scale.term = "torques";
+  CHECK_THAT(ValidateRewardSchedule({no_scale}, "reward_schedule"),
+             Catch::Contains("reward_schedule[0].scale: expected the term's scale"));
+  CHECK_THROWS_WITH(ScheduledRewardScales(RewardScales{}, {{"air_time", 1.0, 1, 2}}, 1),
+                    Catch::Contains("'air_time' is not a reward term"));
   CHECK_THAT(ValidateRewardSchedule({{"torques", 0.0, 20, 10}}, "reward_schedule"),
              Catch::Contains("reward_schedule[0].end_iteration: expected at least start_iteration "
                              "(20), got 10"));

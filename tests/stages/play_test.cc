@@ -43,6 +43,19 @@ TEST_CASE("play writes (steps x episodes x k) rollouts and a summary", "[stages]
   CHECK(command[0] == 1.0);
   CHECK(command[1] == 0.0);
 
+  // With --heading, the recorded yaw rate is the one each step acted on: none at the start (the
+  // reset's command), then the heading controller's 0.5 * (heading - yaw) with the robot still
+  // facing +x (the tiny policy hardly turns in one step).
+  o.heading_rad = 0.4;
+  o.out = dir / "heading.h5";
+  RunPlay(o);
+  const auto heading = mtac::h5::Reader(o.out).ReadArray<double>("/rollout/command").data;
+  for (int i = 0; i < 3; ++i) {
+    CHECK(heading[3 * i + 2] == 0.0);                                   // step 1
+    CHECK(heading[3 * (3 + i) + 2] == Approx(0.5 * 0.4).margin(0.02));  // step 2
+  }
+  o.heading_rad.reset();
+
   o.course = 0;  // a plane has no courses
   CHECK_THROWS_WITH(RunPlay(o), Catch::Contains("--course 0: the terrain has no such course"));
 }

@@ -267,6 +267,11 @@ TEST_CASE("A high-level policy drives evaluate and play through PolicyDriver",
     perceptive.GetObservations(wide);
     CHECK_THROWS_WITH(driver->Act(perceptive, wide, actions),
                       Catch::Contains("differ from the environment's"));
+    PlaneEnv two(experts, 2);  // a driver built for 3 robots refuses a batch of 2
+    std::vector<float> obs2(2 * 48), actions2(2 * 12);
+    two.env->GetObservations(obs2);
+    CHECK_THROWS_WITH(driver->Act(*two.env, obs2, actions2),
+                      Catch::Contains("built for 3 robots, the environment has 2"));
   }
   PlayOptions o;
   o.policy = high;
