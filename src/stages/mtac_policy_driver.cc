@@ -23,11 +23,11 @@ MtacPolicyDriver::MtacPolicyDriver(LoadedHighPolicy policy, int num_robots)
 
 void MtacPolicyDriver::Act(const env::LocomotionEnv& env, std::span<const float> observations,
                            std::span<float> actions) {
-  // The experts were checked to share their sizes when loaded, so the first stands for all.
   if (env.num_envs() != controller_.num_robots())
     throw Error(policy_.path.string() + ": the controller was built for " +
                 std::to_string(controller_.num_robots()) + " robots, the environment has " +
                 std::to_string(env.num_envs()));
+  // The experts were checked to share their sizes when loaded, so the first stands for all.
   const LoadedPolicy& expert = policy_.experts->policies.front();
   if (env.observation_size() != expert.observation_size || env.action_size() != expert.action_size)
     throw Error(policy_.path.string() + ": its experts' observation and action sizes (" +
