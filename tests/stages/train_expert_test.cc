@@ -131,6 +131,10 @@ TEST_CASE("A reward schedule changes the rewards, resumes exactly and leaves old
   CHECK(Read<double>(resumed, "/log/reward_tracking_lin_vel") == a);
   CHECK(Read<float>(straight, "/actor/layer_0/weight") ==
         Read<float>(resumed, "/actor/layer_0/weight"));
+  // Another schedule is another experiment: no resuming into it.
+  TrainExpertConfig other = scheduled(10);
+  other.reward_schedule[0].scale = 0.5;
+  CHECK_THROWS_WITH(Train(other, resumed, true), Catch::Contains("cannot resume"));
   CHECK_THROWS_WITH(mtac::config::LoadFromText<TrainExpertConfig>(
                         "reward_schedule: [{term: nope, scale: 1, start_iteration: 1, "
                         "end_iteration: 2}]",
