@@ -69,6 +69,14 @@ struct Fixture {
             "trial: {time_budget_factor: 0.05, rollout_stride_steps: 3}\n",
         "tiny_sweep.yaml");
   }
+  // One cell of Sweep(): the generalist on bumpy rows at one difficulty.
+  mtac::eval::SweepConfig OneCell(double difficulty_scale) const {
+    auto sweep = Sweep();
+    sweep.rows.policies = {"generalist"};
+    sweep.rows.terrain_types = {"bumpy"};
+    sweep.rows.difficulty_scales = {difficulty_scale};
+    return sweep;
+  }
 };
 
 }  // namespace
@@ -141,10 +149,7 @@ TEST_CASE("a trial's result does not depend on how many trials share its batch",
   Fixture f;
   EvaluateOptions o;
   o.quiet = true;
-  auto sweep = f.Sweep();
-  sweep.rows.policies = {"generalist"};
-  sweep.rows.terrain_types = {"bumpy"};
-  sweep.rows.difficulty_scales = {1.0};
+  auto sweep = f.OneCell(1.0);
   sweep.trial.time_budget_factor = 0.2;
   sweep.rows.num_trials = 1;
   o.out = f.dir / "alone.h5";
@@ -168,10 +173,7 @@ TEST_CASE("with look-ahead steering the logged command is the yaw rate the polic
   Fixture f;
   EvaluateOptions o;
   o.quiet = true;
-  auto sweep = f.Sweep();
-  sweep.rows.policies = {"generalist"};
-  sweep.rows.terrain_types = {"bumpy"};
-  sweep.rows.difficulty_scales = {0.5};
+  auto sweep = f.OneCell(0.5);
   sweep.rows.num_trials = 4;
   sweep.trial.time_budget_factor = 0.1;
   sweep.trial.rollout_stride_steps = 1;
