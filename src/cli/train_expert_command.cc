@@ -8,6 +8,7 @@
 
 #include "cli/config_options.h"
 #include "cli/training_freshness.h"
+#include "stages/train_expert_continuation.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
@@ -57,6 +58,13 @@ void AddTrainExpertCommand(CLI::App& app) {
           config.train.max_iterations);
       if (start == TrainingStart::kSkip) return;
       run.resume = start == TrainingStart::kResume;
+      if (start == TrainingStart::kFromScratch && stages::ContinuesStoredRun(run.out, config)) {
+        std::printf(
+            "train-expert: %s is a run this config continues (only its budget or later "
+            "schedule changed); resuming it\n",
+            run.out.c_str());
+        run.resume = true;
+      }
     }
     run.num_threads = options->threads;
     run.quiet = options->quiet;

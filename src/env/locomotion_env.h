@@ -77,6 +77,8 @@ class LocomotionEnv final : public VecEnv {
   const EnvConfig& config() const { return config_; }
   // Replaces the reward scales from the next step on (a reward curriculum; env/reward_schedule.h).
   void SetRewardScales(const RewardScales& scales) { config_.rewards.scales = scales; }
+  // Switches the clip of each step's reward at zero on or off from the next step on.
+  void SetOnlyPositiveRewards(bool on) { config_.rewards.only_positive_rewards = on; }
   int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }
   // The terrain the robots walk on; null on the plane.

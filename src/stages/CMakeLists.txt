@@ -16,6 +16,7 @@ add_library(mtac_stages STATIC
   rollout_recorder.cc
   terrain_stage.cc
   train_expert_config.cc
+  train_expert_continuation.cc
   train_expert_stage.cc
   train_high_config.cc
   train_high_stage.cc

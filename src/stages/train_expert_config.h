@@ -36,6 +36,11 @@ struct TrainExpertConfig {
   TrainSchedule train;
   // Reward scales that change with the iteration (env/reward_schedule.h); empty: fixed scales.
   std::vector<env::RewardScaleRamp> reward_schedule;
+  // The last iteration whose rewards are clipped at zero (env.rewards.only_positive_rewards);
+  // later ones use the plain sum, so that penalties the clip hides (a touch-down's air-time
+  // penalty outweighs a step's positive terms) reach a policy that already walks. 0: the clip
+  // of env.rewards holds for the whole run.
+  int only_positive_rewards_until_iteration = 0;
   template <class V>
   void Visit(V& v) {
     v("name", name);
@@ -48,11 +53,21 @@ struct TrainExpertConfig {
     // schedule is what it was before the key existed.
     if constexpr (std::is_same_v<V, config::YamlWriter>) {
       if (!reward_schedule.empty()) v("reward_schedule", reward_schedule);
+      if (only_positive_rewards_until_iteration != 0)
+        v("only_positive_rewards_until_iteration", only_positive_rewards_until_iteration);
     } else {
       v("reward_schedule", reward_schedule);
+      v("only_positive_rewards_until_iteration", only_positive_rewards_until_iteration,
+        config::Check::NonNegative());
     }
   }
   std::string Validate() const;
+  // Whether iteration `iteration` (1-based) clips each step's reward at zero.
+  bool ClipsRewardsAt(long iteration) const {
+    return env.rewards.only_positive_rewards &&
+           (only_positive_rewards_until_iteration == 0 ||
+            iteration <= only_positive_rewards_until_iteration);
+  }
 };
 
 }  // namespace mtac::stages

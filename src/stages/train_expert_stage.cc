@@ -13,6 +13,7 @@
 #include "rl/on_policy_runner.h"
 #include "sim/robot_model.h"
 #include "stages/policy_file.h"
+#include "stages/train_expert_continuation.h"
 #include "stages/training_log.h"
 #include "terrain/terrain_file.h"
 
@@ -95,16 +96,15 @@ std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
   return csv;
 }
 
-// The stored config must equal this one except for the schedule (runs may be extended).
+// The stored run must be one that `config` continues (stages/train_expert_continuation.h).
 void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
-  TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
+  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
       reader.GetStringAttribute("/", "config_yaml"), reader.path().string() + ": config_yaml");
-  stored.train = config.train;
-  if (config::ToYaml(stored) != config::ToYaml(config))
-    throw Error(
-        reader.path().string() +
-        ": cannot resume: the policy was trained with another config (only train.* may change); "
-        "run without --resume to start again");
+  const std::string problem =
+      ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
+  if (!problem.empty())
+    throw Error(reader.path().string() + ": cannot resume: " + problem +
+                "; run without --resume to start again");
 }
 
 }  // namespace
@@ -180,6 +180,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
     if (!config.reward_schedule.empty())
       environment.SetRewardScales(env::ScheduledRewardScales(
           config.env.rewards.scales, config.reward_schedule, runner.iteration() + 1));
+    environment.SetOnlyPositiveRewards(config.ClipsRewardsAt(runner.iteration() + 1));
     const rl::IterationStats it = runner.RunIteration();
     const env::EnvStatistics s = environment.TakeStatistics();
     const double wall =

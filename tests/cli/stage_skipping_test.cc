@@ -117,3 +117,19 @@ TEST_CASE("a finished run is extended by resuming when its budget grows", "[cli]
   CHECK(out.find("unfinished run of this config; resuming") != std::string::npos);
   CHECK(out.find("at iteration 3") != std::string::npos);
 }
+
+TEST_CASE("a finished run is extended under a schedule that changes only later iterations",
+          "[cli][skipping]") {
+  Pipeline p;
+  p.Terrain();
+  p.Train();  // smoke: 2 iterations, the reward clip throughout
+  const std::string out =
+      p.Train("--set train.max_iterations=3 --set only_positive_rewards_until_iteration=2");
+  CHECK(out.find("is a run this config continues") != std::string::npos);
+  CHECK(out.find("at iteration 3") != std::string::npos);
+  // A schedule that changes a trained iteration is another experiment: trained from scratch.
+  const std::string again =
+      p.Train("--set train.max_iterations=3 --set only_positive_rewards_until_iteration=1");
+  CHECK(again.find("resuming") == std::string::npos);
+  CHECK(again.find("at iteration 3") != std::string::npos);
+}

@@ -8,6 +8,7 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "stages/policy_file.h"
+#include "stages/train_expert_continuation.h"
 #include "test_util.h"
 
 using namespace mtac::stages;
@@ -140,6 +141,69 @@ TEST_CASE("A reward schedule changes the rewards, resumes exactly and leaves old
                         "end_iteration: 2}]",
                         "bad.yaml"),
                     Catch::Contains("reward_schedule[0].term: 'nope' is not a reward term"));
+}
+
+TEST_CASE("Ending the reward clip lets negative step rewards through from that iteration",
+          "[stages][train_expert][reward_schedule]") {
+  mtac::testing::TempDir dir("train_expert_clip");
+  CHECK(mtac::config::ToYaml(Tiny(1)).find("only_positive_rewards_until_iteration") ==
+        std::string::npos);
+  TrainExpertConfig c = Tiny(3);
+  c.env.rewards.scales.torques = -1.0;  // outweighs every positive term at every step
+  c.only_positive_rewards_until_iteration = 1;
+  CHECK(c.ClipsRewardsAt(1));
+  CHECK_FALSE(c.ClipsRewardsAt(2));
+  Train(c, dir / "clip.h5", false);
+  const auto reward = Read<double>(dir / "clip.h5", "/log/mean_step_reward");
+  REQUIRE(reward.size() == 3);
+  CHECK(reward[0] == 0.0);  // clipped (termination has scale 0)
+  CHECK(reward[1] < 0.0);
+  CHECK(reward[2] < 0.0);
+  c.env.rewards.only_positive_rewards = false;
+  CHECK_THAT(c.Validate(), Catch::Contains("only_positive_rewards_until_iteration: expected 0 "
+                                           "when env.rewards.only_positive_rewards is false"));
+}
+
+TEST_CASE("A run continues under schedules changed after its last iteration, as if uninterrupted",
+          "[stages][train_expert][resume]") {
+  mtac::testing::TempDir dir("train_expert_continue");
+  // B extends A's curriculum from iteration 3 on: tracking_lin_vel off, then no reward clip.
+  auto extended = [](int iterations) {
+    TrainExpertConfig c = Tiny(iterations);
+    c.reward_schedule = {{"tracking_lin_vel", 0.0, 3, 3}};
+    c.only_positive_rewards_until_iteration = 3;
+    return c;
+  };
+  const auto straight = dir / "straight.h5";
+  const auto continued = dir / "continued.h5";
+  Train(extended(5), straight, false);
+  Train(Tiny(2), continued, false);
+  CHECK(ContinuationProblem(Tiny(2), extended(5), 2).empty());
+  CHECK(ContinuesStoredRun(continued, extended(5)));
+  CHECK_FALSE(ContinuesStoredRun(continued, extended(2)));  // nothing left to train
+  Train(extended(5), continued, true);
+  for (const char* name : {"/actor/layer_0/weight", "/critic/layer_0/weight", "/policy/std"}) {
+    INFO(name);
+    CHECK(Read<float>(straight, name) == Read<float>(continued, name));
+  }
+  CHECK(Read<double>(straight, "/log/mean_step_reward") ==
+        Read<double>(continued, "/log/mean_step_reward"));
+  // The policy file now carries B's config and fingerprint: B finds it up to date.
+  CHECK(LoadPolicy(continued).config.only_positive_rewards_until_iteration == 3);
+  CHECK_FALSE(ContinuesStoredRun(continued, extended(5)));
+  // Changes that reach a trained iteration are refused, naming the first one.
+  CHECK_THAT(ContinuationProblem(Tiny(3), extended(5), 3),
+             Catch::Contains("reward_schedule changes the scales of iteration 3, which the "
+                             "policy has already trained (3 iterations)"));
+  TrainExpertConfig clip_only = Tiny(5);
+  clip_only.only_positive_rewards_until_iteration = 2;
+  CHECK_THAT(ContinuationProblem(Tiny(3), clip_only, 3),
+             Catch::Contains("only_positive_rewards_until_iteration changes the clip of "
+                             "iteration 3"));
+  TrainExpertConfig other = extended(5);
+  other.env.rewards.scales.torques = -1.0;
+  CHECK_THAT(ContinuationProblem(Tiny(2), other, 2), Catch::Contains("another config"));
+  CHECK_FALSE(ContinuesStoredRun(dir / "missing.h5", extended(5)));
 }
 
 TEST_CASE("Bad input fails before training, naming the file", "[stages][train_expert]") {

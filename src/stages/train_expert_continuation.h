@@ -1,0 +1,25 @@
+#pragma once
+// Continuing a training run under an edited config. A stored run of config A, k iterations long,
+// is continued by config B when B differs from A only in the training budget (train.*) and in
+// schedules whose changes start after iteration k (reward_schedule,
+// only_positive_rewards_until_iteration): iterations 1..k of B are then exactly those of A, so
+// the continued run is the one B gives uninterrupted. This is how a curriculum is extended.
+
+#include <filesystem>
+#include <string>
+
+#include "stages/train_expert_config.h"
+
+namespace mtac::stages {
+
+// "" when `config` continues a run of `stored` that has done `iterations_done` iterations, else
+// why not (one line).
+std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
+                                long iterations_done);
+
+// Whether the policy file `out` holds a run that `config` continues and has not finished: written
+// by this code version from the same inputs, from a config that `config` continues, and fewer
+// than config.train.max_iterations iterations long.
+bool ContinuesStoredRun(const std::filesystem::path& out, const TrainExpertConfig& config);
+
+}  // namespace mtac::stages
