@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -274,7 +275,9 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
     r.duration_s = judge.duration_s();
     r.distance_m = judge.distance_m();
     if (judge.success()) r.time_to_finish_s = judge.duration_s();
-    const double m = std::max<long>(live_steps[j], 1);
+    // A trial that ends in its first step has no live step to average: NaN, not 0.
+    const double m = live_steps[j] > 0 ? static_cast<double>(live_steps[j])
+                                       : std::numeric_limits<double>::quiet_NaN();
     r.mean_abs_vx_error_mps = sum_vx[j] / m;
     r.mean_abs_vy_mps = sum_vy[j] / m;
     r.mean_abs_yaw_rate_error_rad_per_s = sum_w[j] / m;

@@ -183,6 +183,7 @@ std::vector<Cell> GroupCells(const Evaluation& e) {
   }
   for (Cell& c : cells) {
     double time_sum = 0.0, distance_sum = 0.0, vx_sum = 0.0, yaw_sum = 0.0;
+    int64_t tracked = 0;  // trials with a live step (the others have NaN errors)
     for (size_t i : c.rows) {
       if (t.success[i]) {
         ++c.successes;
@@ -190,14 +191,17 @@ std::vector<Cell> GroupCells(const Evaluation& e) {
       }
       if (t.outcome[i] == "fell") ++c.falls;
       distance_sum += t.distance_m[i];
-      vx_sum += t.mean_abs_vx_error_mps[i];
-      yaw_sum += t.mean_abs_yaw_rate_error_rad_per_s[i];
+      if (!std::isnan(t.mean_abs_vx_error_mps[i])) {
+        ++tracked;
+        vx_sum += t.mean_abs_vx_error_mps[i];
+        yaw_sum += t.mean_abs_yaw_rate_error_rad_per_s[i];
+      }
     }
     c.interval = eval::WilsonInterval(c.successes, c.trials());
     c.mean_time_to_finish_s = Mean(time_sum, c.successes);
     c.mean_distance_m = Mean(distance_sum, c.trials());
-    c.mean_abs_vx_error_mps = Mean(vx_sum, c.trials());
-    c.mean_abs_yaw_rate_error_rad_per_s = Mean(yaw_sum, c.trials());
+    c.mean_abs_vx_error_mps = Mean(vx_sum, tracked);
+    c.mean_abs_yaw_rate_error_rad_per_s = Mean(yaw_sum, tracked);
   }
   return cells;
 }

@@ -90,7 +90,7 @@ struct Cell {
   eval::Interval interval;             // 95 % Wilson interval of successes / trials
   double mean_time_to_finish_s = 0.0;  // over successful trials; NaN when none
   double mean_distance_m = 0.0;
-  double mean_abs_vx_error_mps = 0.0;  // means of the per-trial means
+  double mean_abs_vx_error_mps = 0.0;  // means of the per-trial means (NaN ones skipped)
   double mean_abs_yaw_rate_error_rad_per_s = 0.0;
   int64_t trials() const { return static_cast<int64_t>(rows.size()); }
   double completion_rate() const {

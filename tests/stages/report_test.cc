@@ -390,4 +390,13 @@ TEST_CASE("report cells and the representative rollout are chosen deterministica
   CHECK(cells[1].rows == std::vector<size_t>{1});
   CHECK(cells[2].rows == std::vector<size_t>{2, 3});
   CHECK(cells[2].mean_time_to_finish_s == 9.0);
+  CHECK(cells[2].mean_abs_vx_error_mps == Approx(0.1));
+  // A trial without a live step has NaN errors: the cell's means skip it, or are NaN.
+  t.mean_abs_vx_error_mps[2] = t.mean_abs_yaw_rate_error_rad_per_s[2] = kNaN;
+  t.mean_abs_vx_error_mps[3] = 0.3;
+  t.mean_abs_vx_error_mps[1] = t.mean_abs_yaw_rate_error_rad_per_s[1] = kNaN;
+  const auto skipped = GroupCells(e);
+  CHECK(skipped[2].mean_abs_vx_error_mps == Approx(0.3));
+  CHECK(skipped[2].mean_abs_yaw_rate_error_rad_per_s == Approx(0.1));
+  CHECK(std::isnan(skipped[1].mean_abs_vx_error_mps));
 }
