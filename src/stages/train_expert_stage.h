@@ -13,8 +13,9 @@
 namespace mtac::stages {
 
 struct TrainExpertOptions {
-  std::filesystem::path out;                // the policy file
-  bool resume = false;                      // continue from `out` (its config must match)
+  std::filesystem::path out;  // the policy file
+  // Continue from `out`, a run that this config continues (stages/train_expert_continuation.h).
+  bool resume = false;
   int num_threads = 2;                      // results do not depend on it
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
