@@ -68,6 +68,7 @@ void AddTrainExpertCommand(CLI::App& app) {
     }
     run.num_threads = options->threads;
     run.quiet = options->quiet;
+    run.recipe = {options->config.profile, options->config.sets};
     run.stop = &g_stop_requested;
     std::signal(SIGINT, RequestTrainExpertStop);
     std::signal(SIGTERM, RequestTrainExpertStop);

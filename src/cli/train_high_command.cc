@@ -61,6 +61,7 @@ void AddTrainHighCommand(CLI::App& app) {
     }
     run.num_threads = options->threads;
     run.quiet = options->quiet;
+    run.recipe = {options->config.profile, options->config.sets};
     run.stop = &g_stop_requested;
     std::signal(SIGINT, RequestStop);
     std::signal(SIGTERM, RequestStop);

@@ -4,6 +4,7 @@ add_library(mtac_core STATIC
   error.cc
   hdf5_file.cc
   provenance.cc
+  config_recipe.cc
   up_to_date.cc
   rng.cc
   sha256.cc

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/config_recipe.h"
 #include "core/error.h"
 #include "eval/paper_results.h"
 #include "eval/results_table.h"
@@ -217,8 +218,11 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
       info.seed = p.seed;
       info.git_commit = p.git_commit + (p.git_dirty ? " (dirty)" : "");
       info.created_utc = p.created_utc;
-      info.profile =
-          low_level ? MatchProfile(profiles_dir, info.num_envs, info.max_iterations) : "-";
+      if (const auto recipe = ReadConfigRecipe(r))
+        info.profile = DescribeConfigRecipe(*recipe);
+      else  // written before recipes were recorded
+        info.profile =
+            low_level ? MatchProfile(profiles_dir, info.num_envs, info.max_iterations) : "-";
       if (!low_level) {
         inputs.others.push_back(info);
         if (schema != kHighPolicySchema)  // high-level policies get curves of their own
@@ -588,8 +592,9 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
                       (info.max_iterations > 0 ? " of " + std::to_string(info.max_iterations)
                                                : std::string()),
                   std::to_string(info.seed), Code(info.git_commit), info.created_utc});
-    s << "Policies (the profile is named by matching the training budget against "
-      << Code(options.profiles_dir.string()) << "):\n\n"
+    s << "Policies (the profile and --set overrides their training recorded; for files written "
+         "before those were recorded, the profile whose training budget matches, from "
+      << Code(options.profiles_dir.string()) << ", marked \"by budget\"):\n\n"
       << eval::ToMarkdown(t) << "\n";
   }
   s << "The sweep config (" << Code("config_yaml") << " of the evaluation file):\n\n```yaml\n"

@@ -161,6 +161,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
     h5::Writer w(options.out);
     WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete, runner.iteration()));
     w.SetAttribute("/", "name", config.name);
+    WriteConfigRecipe(w, options.recipe);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(environment.observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
     w.SetAttribute("/", "joint_names", model->config.joint_names);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/config_recipe.h"
 #include "core/provenance.h"
 #include "stages/train_expert_config.h"
 
@@ -19,6 +20,7 @@ struct TrainExpertOptions {
   int num_threads = 2;                      // results do not depend on it
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
+  ConfigRecipe recipe;  // how the config was composed (--profile, --set), recorded in the file
 };
 
 struct TrainExpertSummary {

@@ -676,6 +676,7 @@ TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& 
     h5::Writer w(options.out);
     WriteProvenance(w, TrainHighHeader(config, config_yaml, complete, trainer.iteration()));
     w.SetAttribute("/", "name", config.name);
+    WriteConfigRecipe(w, options.recipe);
     w.SetAttribute("/", "observation_size", static_cast<int64_t>(trainer.high_observation_size()));
     w.SetAttribute("/", "action_size", static_cast<int64_t>(trainer.high_action_size()));
     w.SetAttribute("/", "expert_names", trainer.experts().names);

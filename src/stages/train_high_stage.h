@@ -7,8 +7,8 @@
 #include <atomic>
 #include <filesystem>
 #include <string>
-#include <vector>
 
+#include "core/config_recipe.h"
 #include "core/provenance.h"
 #include "stages/train_high_config.h"
 
@@ -20,6 +20,7 @@ struct TrainHighOptions {
   int num_threads = 2;                      // results do not depend on it
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
+  ConfigRecipe recipe;  // how the config was composed (--profile, --set), recorded in the file
 };
 
 struct TrainHighSummary {

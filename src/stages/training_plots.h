@@ -8,6 +8,7 @@
 namespace mtac::stages {
 
 // Writes one PNG with a panel per quantity for the given policy files (one curve per policy).
-void WriteTrainingCurves(const std::vector<std::filesystem::path>& policies, const std::filesystem::path& png);
+void WriteTrainingCurves(const std::vector<std::filesystem::path>& policies,
+                         const std::filesystem::path& png);
 
 }  // namespace mtac::stages

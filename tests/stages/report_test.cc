@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/config.h"
+#include "core/config_recipe.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
@@ -27,7 +28,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A policy file with what the report reads: provenance, name, iteration and a training log.
-void WriteFakePolicy(const std::filesystem::path& path, const std::string& name) {
+void WriteFakePolicy(const std::filesystem::path& path, const std::string& name,
+                     const ConfigRecipe* recipe = nullptr) {
   TrainExpertConfig config;
   config.name = name;
   config.env.num_envs = 512;
@@ -41,6 +43,7 @@ void WriteFakePolicy(const std::filesystem::path& path, const std::string& name)
   header.seed = 7;
   WriteProvenance(w, header);
   w.SetAttribute("/", "name", name);
+  if (recipe) WriteConfigRecipe(w, *recipe);
   w.WriteScalar<int64_t>("/progress/iteration", 3);
   for (const char* column : {"iteration", "mean_step_reward", "lin_vel_error_mps",
                              "yaw_rate_error_rad_per_s", "terrain_level", "mean_episode_length",
@@ -83,7 +86,8 @@ struct FileOptions {
 void WriteEvaluation(const testing::TempDir& dir, const std::filesystem::path& path,
                      const FileOptions& o = {}) {
   WriteFakePolicy(dir / "stairs.h5", "stairs");
-  WriteFakePolicy(dir / "generalist.h5", "generalist");
+  const ConfigRecipe recipe{"quick", {"train.max_iterations=750", "seed=2"}};
+  WriteFakePolicy(dir / "generalist.h5", "generalist", &recipe);
   h5::Writer w(path);
   ArtifactHeader header;
   header.schema = o.schema;
@@ -301,7 +305,10 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
   CHECK(readme.find("(training_curves.png)") != std::string::npos);
   CHECK(readme.find("missing.h5`: file missing") != std::string::npos);
   CHECK(readme.find("mtac.h5`: file missing") != std::string::npos);
+  // stairs.h5 has no recorded recipe (an older file): its profile is matched by budget.
   CHECK(readme.find("| quick (by budget) | 512 | 3 of 750 | 7 |") != std::string::npos);
+  CHECK(readme.find("| quick, --set train.max_iterations=750, --set seed=2 | 512 | 3 of 750 |") !=
+        std::string::npos);
   CHECK(readme.find("rows: {num_trials: 3}") != std::string::npos);
   // The representative stairs rollout of the expert: scale 1.0, lowest velocity, trial 0.
   CHECK(readme.find("MTAC (expert) on Stairs: difficulty 100%, 0.75 m/s, trial 0, course "

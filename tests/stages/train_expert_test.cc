@@ -71,6 +71,16 @@ TEST_CASE("A tiny training run writes a loadable policy with provenance and a lo
   CHECK(p.stage == "train-expert");
   CHECK(Read<double>(out, "/log/iteration") == std::vector<double>{1.0, 2.0});
   CHECK(std::filesystem::exists(dir / "tiny_log.csv"));
+  // How the config was composed is recorded for reports.
+  TrainExpertOptions o;
+  o.out = dir / "recipe.h5";
+  o.quiet = true;
+  o.recipe = {"smoke", {"train.max_iterations=1"}};
+  RunTrainExpert(Tiny(1), mtac::config::ToYaml(Tiny(1)), o);
+  const auto recipe = mtac::ReadConfigRecipe(mtac::h5::Reader(o.out));
+  REQUIRE(recipe.has_value());
+  CHECK(recipe->profile == "smoke");
+  CHECK(recipe->overrides == std::vector<std::string>{"train.max_iterations=1"});
 }
 
 TEST_CASE("Resuming after k iterations equals the uninterrupted run bit for bit",
