@@ -41,10 +41,12 @@ void AddPlayCommand(CLI::App& app) {
         "%.3f m/s, "
         "mean |v_xy error| %.3f m/s, mean |yaw rate error| %.3f rad/s; mean swing %.3f s, %.2f "
         "touch-downs "
-        "per foot per s; mean distance %.2f m; wrote %s\n",
+        "per foot per s; feet-air-time term %+.3f per s (t_air %.3f s at touch-down); mean "
+        "distance %.2f m; wrote %s\n",
         s.num_episodes, o->duration_s, o->command[0], o->command[1], o->command[2], s.num_falls,
         s.mean_abs_vx_error_mps, s.mean_lin_vel_error_mps, s.mean_abs_yaw_rate_error_rad_per_s,
-        s.mean_swing_time_s, s.touchdowns_per_foot_per_s, s.mean_distance_m, o->out.c_str());
+        s.mean_swing_time_s, s.touchdowns_per_foot_per_s, s.feet_air_time_term_per_s,
+        s.mean_touchdown_air_time_s, s.mean_distance_m, o->out.c_str());
   });
 }
 

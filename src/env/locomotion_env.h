@@ -88,6 +88,11 @@ class LocomotionEnv final : public VecEnv {
   const Command& command(int i) const { return robots_[i].command; }
   // Feet in contact (vertical force above the threshold) after the last step, (num_feet).
   const std::vector<uint8_t>& foot_contacts(int i) const { return robots_[i].foot_contact; }
+  // Air time of each foot that touched down in the last step (the feet-air-time reward's t_air),
+  // 0 for the others, (num_feet).
+  const std::vector<double>& touchdown_air_times_s(int i) const {
+    return robots_[i].air_time.last_swing_times_s();
+  }
   // Whether robot `i`'s last step ended its episode because the simulated state ran away
   // (non-finite or implausible speeds) rather than by a termination condition.
   bool sim_failed(int i) const { return robots_[i].sim_failed; }

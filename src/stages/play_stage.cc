@@ -90,8 +90,8 @@ PlaySummary RunPlay(const PlayOptions& o) {
   std::vector<Eigen::Vector3d> start(n);
   for (int i = 0; i < n; ++i) start[i] = sim::p_GB_G(environment.batch().data(i));
   std::vector<Eigen::Vector3d> last_alive_position = start;
-  double sum_vx = 0, sum_v = 0, sum_w = 0;
-  long count = 0;
+  double sum_vx = 0, sum_v = 0, sum_w = 0, sum_air_s = 0;
+  long count = 0, air_touchdowns = 0;
   std::vector<env::Command> applied(n);
   environment.GetObservations(obs);
   for (int t = 0; t < steps; ++t) {
@@ -120,6 +120,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
       sum_v += std::hypot(v.x() - command.lin_vel_x_mps, v.y() - command.lin_vel_y_mps);
       sum_w += std::abs(w.z() - applied[i].ang_vel_yaw_rad_per_s);
       ++count;
+      for (double air_s : environment.touchdown_air_times_s(i))
+        if (air_s > 0.0) {
+          sum_air_s += air_s;
+          ++air_touchdowns;
+        }
       last_alive_position[i] = sim::p_GB_G(d);
     }
     recorder.Record(environment, applied, alive);
@@ -132,7 +137,11 @@ PlaySummary RunPlay(const PlayOptions& o) {
     s.mean_abs_vx_error_mps = sum_vx / count;
     s.mean_lin_vel_error_mps = sum_v / count;
     s.mean_abs_yaw_rate_error_rad_per_s = sum_w / count;
+    const double target_s = environment.config().rewards.feet_air_time_target_s;
+    s.feet_air_time_term_per_s =
+        (sum_air_s - target_s * air_touchdowns) / (count * environment.dt_s());
   }
+  if (air_touchdowns > 0) s.mean_touchdown_air_time_s = sum_air_s / air_touchdowns;
   // Swing times: lift-off to touch-down of each foot of the robots that did not fall.
   double swing_sum = 0.0;
   long swings = 0, touchdowns = 0, robot_feet = 0;
@@ -186,6 +195,8 @@ PlaySummary RunPlay(const PlayOptions& o) {
   w.WriteScalar("/summary/mean_lin_vel_error_mps", s.mean_lin_vel_error_mps);
   w.WriteScalar("/summary/mean_swing_time_s", s.mean_swing_time_s);
   w.WriteScalar("/summary/touchdowns_per_foot_per_s", s.touchdowns_per_foot_per_s);
+  w.WriteScalar("/summary/mean_touchdown_air_time_s", s.mean_touchdown_air_time_s);
+  w.WriteScalar("/summary/feet_air_time_term_per_s", s.feet_air_time_term_per_s);
   w.Commit();
   if (o.gait_plot) {
     std::ostringstream title;

@@ -34,6 +34,12 @@ struct PlaySummary {
   double mean_abs_yaw_rate_error_rad_per_s = 0.0;
   double mean_swing_time_s = 0.0;  // air time per step (touch-down to touch-down of a foot)
   double touchdowns_per_foot_per_s = 0.0;
+  // The feet-air-time reward's own figures over the same steps: t_air at touch-down (one step
+  // longer than the swing above, as legged_gym counts it) and its unscaled term, the sum of
+  // (t_air - feet_air_time_target_s) over touch-downs, per robot and second (positive when the
+  // swings are longer than the target; the reward masks it for commands below 0.1 m/s).
+  double mean_touchdown_air_time_s = 0.0;
+  double feet_air_time_term_per_s = 0.0;
   double mean_distance_m = 0.0;  // planar distance from the start
 };
 

@@ -38,6 +38,15 @@ TEST_CASE("play writes (steps x episodes x k) rollouts and a summary", "[stages]
   CHECK(r.ReadArray<double>("/rollout/joint_target_rad").dims == std::vector<hsize_t>{20, 3, 12});
   CHECK(r.ReadArray<uint8_t>("/rollout/foot_contact").dims == std::vector<hsize_t>{20, 3, 4});
   CHECK(r.ReadArray<uint8_t>("/summary/fell").size() == 3);
+  // The air-time term is (t_air - 0.5 s) summed over touch-downs: its sign is that of the mean
+  // t_air minus the target, and it is 0 without touch-downs.
+  CHECK(r.ReadScalar<double>("/summary/feet_air_time_term_per_s") == s.feet_air_time_term_per_s);
+  if (s.mean_touchdown_air_time_s == 0.0) {
+    CHECK(s.feet_air_time_term_per_s == 0.0);
+  } else {
+    CHECK((s.feet_air_time_term_per_s > 0.0) == (s.mean_touchdown_air_time_s > 0.5));
+    CHECK(s.mean_touchdown_air_time_s >= 0.02);  // at least one policy step
+  }
   // The commanded velocity is recorded as given.
   const auto command = r.ReadArray<double>("/rollout/command").data;
   CHECK(command[0] == 1.0);
