@@ -2,10 +2,11 @@
 # (facts sections 2-4: flat reward scales, commands resampled every 4 s, yaw-rate commands) on a
 # plane, with the initial action std lowered to 0.3 (learning_lessons.md: at 1.0 the positive
 # reward clip hides every learning signal).
-# Gait: with the feet-air-time scale fixed at legged_gym's 2.0 (or 5.0) the trot kept 0.15 s
-# swings in training; raised to 10 while the robot learns to walk (iterations 451-651) and trained
-# to 2000 iterations, the swings lengthen to 0.25 s (0.27 s at 1 m/s). docs/training.md,
-# "Flat ground".
+# Gait (docs/training.md, "Flat ground"): the feet-air-time scale is raised to 10 while the robot
+# learns to walk (iterations 451-651). From iteration 2001 the reward is no longer clipped at zero:
+# the clip had hidden the air-time penalty of every touch-down, which outweighs a step's positive
+# terms. The scale then goes to 18 (iterations 2751-2850). The swings grow from 0.26 s to 0.41 s
+# at 1 m/s and 0.61 s at 0.5 m/s, where the air-time term is positive.
 name: flat
 seed: 1
 env:
@@ -28,5 +29,7 @@ ppo:
   init_noise_std: 0.3
 reward_schedule:
   - {term: feet_air_time, scale: 10.0, start_iteration: 451, end_iteration: 651}
-# The committed policy ran 2000 iterations at the quick profile: `make flat` passes
-# --set train.max_iterations=2000 (profiles set the budget; the gait kept improving to the end).
+  - {term: feet_air_time, scale: 18.0, start_iteration: 2751, end_iteration: 2850}
+only_positive_rewards_until_iteration: 2000
+# The committed policy ran 3250 iterations at the quick profile: `make flat` passes
+# --set train.max_iterations=3250 (profiles set the budget).
