@@ -1,12 +1,15 @@
-# Experiment "paper_scale": the quick and paper-profile stairs experts and generalists on the
-# stairs evaluation rows (experiments/paper_scale/README.md).
-#   configs:  configs/experts/{stairs,generalist}.yaml, experiments/paper_scale/stairs_sweep.yaml
-#   output:   artifacts/eval/paper_scale_stairs.h5, reports/paper_scale_stairs/
+# Experiment "paper_scale": the quick and paper-profile stairs and steps experts and generalists
+# on the stairs and steps evaluation rows (experiments/paper_scale/README.md).
+#   configs:  configs/experts/{stairs,steps,generalist}.yaml,
+#             experiments/paper_scale/{stairs,steps}_sweep.yaml
+#   output:   artifacts/eval/paper_scale_{stairs,steps}.h5, reports/paper_scale_{stairs,steps}/
 .PHONY: paper-scale
 paper-scale: build
-	@$(MAKE) --no-print-directory expert-stairs expert-generalist PROFILE=quick
-	@$(MAKE) --no-print-directory expert-stairs expert-generalist PROFILE=paper
-	$(MTAC) evaluate --config experiments/paper_scale/stairs_sweep.yaml \
-	  --out artifacts/eval/paper_scale_stairs.h5 --threads $(JOBS) $(STAGE_FLAGS)
-	$(MTAC) report --in artifacts/eval/paper_scale_stairs.h5 --out reports/paper_scale_stairs \
-	  $(STAGE_FLAGS)
+	@$(MAKE) --no-print-directory expert-stairs expert-steps expert-generalist PROFILE=quick
+	@$(MAKE) --no-print-directory expert-stairs expert-steps expert-generalist PROFILE=paper
+	@for t in stairs steps; do \
+	  $(MTAC) evaluate --config experiments/paper_scale/$${t}_sweep.yaml \
+	    --out artifacts/eval/paper_scale_$$t.h5 --threads $(JOBS) $(STAGE_FLAGS) || exit 1; \
+	  $(MTAC) report --in artifacts/eval/paper_scale_$$t.h5 --out reports/paper_scale_$$t \
+	    $(STAGE_FLAGS) || exit 1; \
+	done
