@@ -34,8 +34,10 @@ void AddTrainExpertCommand(CLI::App& app) {
       "Train a locomotion policy with PPO (a terrain expert or the generalist baseline)");
   AddConfigOptions(*command, options->config);
   command->add_option("--out", options->out, "Policy file (default: artifacts/policies/NAME.h5)");
-  command->add_flag("--resume", options->resume,
-                    "Continue training from --out (same config; train.* may change)");
+  command->add_flag(
+      "--resume", options->resume,
+      "Continue training from --out (same config, but for train.* and schedules that change "
+      "only iterations after the stored run's last)");
   command->add_option("--threads", options->threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   command->add_flag("--quiet", options->quiet, "No per-iteration progress lines");
@@ -58,12 +60,18 @@ void AddTrainExpertCommand(CLI::App& app) {
           config.train.max_iterations);
       if (start == TrainingStart::kSkip) return;
       run.resume = start == TrainingStart::kResume;
-      if (start == TrainingStart::kFromScratch && stages::ContinuesStoredRun(run.out, config)) {
-        std::printf(
-            "train-expert: %s is a run this config continues (only its budget or later "
-            "schedule changed); resuming it\n",
-            run.out.c_str());
-        run.resume = true;
+      if (start == TrainingStart::kFromScratch && std::filesystem::exists(run.out)) {
+        const std::string problem = stages::StoredRunProblem(run.out, config);
+        if (problem.empty()) {
+          std::printf(
+              "train-expert: %s is a run this config continues (only its budget or later "
+              "schedule changed); resuming it\n",
+              run.out.c_str());
+          run.resume = true;
+        } else {
+          std::printf("train-expert: %s is not continued (%s); training from scratch\n",
+                      run.out.c_str(), problem.c_str());
+        }
       }
     }
     run.num_threads = options->threads;

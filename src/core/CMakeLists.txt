@@ -5,6 +5,7 @@ add_library(mtac_core STATIC
   hdf5_file.cc
   provenance.cc
   config_recipe.cc
+  yaml_difference.cc
   up_to_date.cc
   rng.cc
   sha256.cc

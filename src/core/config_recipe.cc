@@ -1,13 +1,20 @@
 #include "core/config_recipe.h"
 
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.h"
+
 namespace mtac {
 
 void WriteConfigRecipe(h5::Writer& writer, const ConfigRecipe& recipe) {
   writer.SetAttribute("/", "profile", recipe.profile);
-  // One override per line (an empty string for none: HDF5 attributes cannot be empty arrays).
-  std::string overrides;
-  for (const std::string& o : recipe.overrides) overrides += (overrides.empty() ? "" : "\n") + o;
-  writer.SetAttribute("/", "config_overrides", overrides);
+  // A YAML flow sequence of strings: any override text survives, and "[]" stands for none (HDF5
+  // attributes cannot be empty arrays).
+  YAML::Emitter out;
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& o : recipe.overrides) out << YAML::DoubleQuoted << o;
+  out << YAML::EndSeq;
+  writer.SetAttribute("/", "config_overrides", std::string(out.c_str()));
 }
 
 std::optional<ConfigRecipe> ReadConfigRecipe(const h5::Reader& reader) {
@@ -15,12 +22,13 @@ std::optional<ConfigRecipe> ReadConfigRecipe(const h5::Reader& reader) {
     return std::nullopt;
   ConfigRecipe recipe;
   recipe.profile = reader.GetStringAttribute("/", "profile");
-  const std::string overrides = reader.GetStringAttribute("/", "config_overrides");
-  size_t begin = 0;
-  while (begin < overrides.size()) {
-    const size_t end = std::min(overrides.find('\n', begin), overrides.size());
-    recipe.overrides.push_back(overrides.substr(begin, end - begin));
-    begin = end + 1;
+  try {
+    const YAML::Node overrides = YAML::Load(reader.GetStringAttribute("/", "config_overrides"));
+    if (!overrides.IsSequence()) throw YAML::Exception(YAML::Mark(), "not a sequence");
+    for (const auto& o : overrides) recipe.overrides.push_back(o.as<std::string>());
+  } catch (const YAML::Exception&) {
+    throw Error(reader.path().string() +
+                ": attribute config_overrides: expected a YAML sequence of strings");
   }
   return recipe;
 }

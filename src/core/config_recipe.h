@@ -18,7 +18,7 @@ struct ConfigRecipe {
 
 void WriteConfigRecipe(h5::Writer& writer, const ConfigRecipe& recipe);
 
-// nullopt for a file written before recipes were recorded.
+// nullopt for a file written before recipes were recorded; throws mtac::Error for a malformed one.
 std::optional<ConfigRecipe> ReadConfigRecipe(const h5::Reader& reader);
 
 // "quick", "quick, --set train.max_iterations=2000", "none".

@@ -29,15 +29,17 @@ struct PlayOptions {
 struct PlaySummary {
   int num_episodes = 0;
   int num_falls = 0;
-  double mean_abs_vx_error_mps = 0.0;   // over all steps of the episodes that did not fall
+  double mean_abs_vx_error_mps = 0.0;   // over the live steps of every episode (until a fall)
   double mean_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy|, same steps
   double mean_abs_yaw_rate_error_rad_per_s = 0.0;
-  double mean_swing_time_s = 0.0;  // air time per step (touch-down to touch-down of a foot)
+  // Lift-off to touch-down of each foot, over the episodes that did not fall.
+  double mean_swing_time_s = 0.0;
   double touchdowns_per_foot_per_s = 0.0;
-  // The feet-air-time reward's own figures over the same steps: t_air at touch-down (one step
-  // longer than the swing above, as legged_gym counts it) and its unscaled term, the sum of
-  // (t_air - feet_air_time_target_s) over touch-downs, per robot and second (positive when the
-  // swings are longer than the target; the reward masks it for commands below 0.1 m/s).
+  // The feet-air-time reward's own figures, over the same live steps as the velocity
+  // errors: t_air at its first contacts (legged_gym's filtered contact: a one-step gap in contact
+  // is no swing, and a foot's first landing after the reset counts) and its unscaled term, the sum
+  // of (t_air - feet_air_time_target_s) over those contacts per robot and second (positive when
+  // the swings are longer than the target; the reward masks it for commands below 0.1 m/s).
   double mean_touchdown_air_time_s = 0.0;
   double feet_air_time_term_per_s = 0.0;
   double mean_distance_m = 0.0;  // planar distance from the start

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/up_to_date.h"
+#include "core/yaml_difference.h"
 #include "env/reward_schedule.h"
 #include "stages/train_expert_stage.h"
 
@@ -15,9 +16,12 @@ std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpe
   same.train = config.train;
   same.reward_schedule = config.reward_schedule;
   same.only_positive_rewards_until_iteration = config.only_positive_rewards_until_iteration;
-  if (config::ToYaml(same) != config::ToYaml(config))
-    return "the policy was trained with another config (only train.* and the schedules of later "
-           "iterations may change)";
+  const YamlDifference d = FirstYamlDifference(config::ToYaml(config), config::ToYaml(same));
+  if (!d.path.empty())
+    return "the policy was trained with another config: " + d.path + " is " + d.a + " here, " +
+           d.b +
+           " in the file (only train.* and the schedules of later iterations "
+           "may change)";
   const long differs = env::FirstDifferingIteration(
       config.env.rewards.scales, stored.reward_schedule, config.reward_schedule, iterations_done);
   if (differs != 0)
@@ -32,22 +36,29 @@ std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpe
   return "";
 }
 
-bool ContinuesStoredRun(const std::filesystem::path& out, const TrainExpertConfig& config) {
-  if (!std::filesystem::exists(out)) return false;
+std::string OwnStalenessProblem(const std::filesystem::path& out, const TrainExpertConfig& stored,
+                                const std::string& stored_yaml) {
+  const FreshnessCheck own = CheckFreshness(out, TrainExpertHeader(stored, stored_yaml, true, -1));
+  if (own.freshness == Freshness::kUpToDate || own.freshness == Freshness::kIncomplete) return "";
+  return "it was written by another stage version or from other inputs (" + own.reason + ")";
+}
+
+std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config) {
+  if (!std::filesystem::exists(out)) return "no such file";
   try {
     const h5::Reader reader(out);
     const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
     const long iterations_done = reader.ReadScalar<int64_t>("/progress/iteration");
     const TrainExpertConfig stored =
         config::LoadFromText<TrainExpertConfig>(stored_yaml, out.string() + ": config_yaml");
-    // The file must be current for its own config: same code version and inputs.
-    const Freshness own =
-        CheckFreshness(out, TrainExpertHeader(stored, stored_yaml, true, -1)).freshness;
-    if (own != Freshness::kUpToDate && own != Freshness::kIncomplete) return false;
-    return iterations_done < config.train.max_iterations &&
-           ContinuationProblem(stored, config, iterations_done).empty();
-  } catch (const Error&) {
-    return false;  // not a readable policy file: trained from scratch
+    if (std::string problem = OwnStalenessProblem(out, stored, stored_yaml); !problem.empty())
+      return problem;
+    if (iterations_done >= config.train.max_iterations)
+      return "it has " + std::to_string(iterations_done) + " iterations, train.max_iterations is " +
+             std::to_string(config.train.max_iterations);
+    return ContinuationProblem(stored, config, iterations_done);
+  } catch (const Error& e) {
+    return std::string("not a readable policy file: ") + e.what();
   }
 }
 

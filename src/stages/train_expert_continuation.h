@@ -17,9 +17,14 @@ namespace mtac::stages {
 std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
                                 long iterations_done);
 
-// Whether the policy file `out` holds a run that `config` continues and has not finished: written
-// by this code version from the same inputs, from a config that `config` continues, and fewer
-// than config.train.max_iterations iterations long.
-bool ContinuesStoredRun(const std::filesystem::path& out, const TrainExpertConfig& config);
+// "" when the policy file `out`, written for `stored` (its config_yaml `stored_yaml`), is current
+// for that config: same stage and schema versions, same input files. Else why not.
+std::string OwnStalenessProblem(const std::filesystem::path& out, const TrainExpertConfig& stored,
+                                const std::string& stored_yaml);
+
+// "" when the policy file `out` holds a run that `config` continues and has not finished: current
+// for its own config (OwnStalenessProblem), from a config that `config` continues, and fewer than
+// config.train.max_iterations iterations long. Else why not, in one line.
+std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config);
 
 }  // namespace mtac::stages

@@ -98,10 +98,13 @@ std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
 
 // The stored run must be one that `config` continues (stages/train_expert_continuation.h).
 void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
+  const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
   const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
-      reader.GetStringAttribute("/", "config_yaml"), reader.path().string() + ": config_yaml");
-  const std::string problem =
-      ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
+      stored_yaml, reader.path().string() + ": config_yaml");
+  std::string problem = OwnStalenessProblem(reader.path(), stored, stored_yaml);
+  if (problem.empty())
+    problem =
+        ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
   if (!problem.empty())
     throw Error(reader.path().string() + ": cannot resume: " + problem +
                 "; run without --resume to start again");

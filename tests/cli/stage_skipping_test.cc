@@ -127,9 +127,12 @@ TEST_CASE("a finished run is extended under a schedule that changes only later i
       p.Train("--set train.max_iterations=3 --set only_positive_rewards_until_iteration=2");
   CHECK(out.find("is a run this config continues") != std::string::npos);
   CHECK(out.find("at iteration 3") != std::string::npos);
-  // A schedule that changes a trained iteration is another experiment: trained from scratch.
+  // A schedule that changes a trained iteration is another experiment: trained from scratch,
+  // saying why.
   const std::string again =
-      p.Train("--set train.max_iterations=3 --set only_positive_rewards_until_iteration=1");
+      p.Train("--set train.max_iterations=4 --set only_positive_rewards_until_iteration=1");
   CHECK(again.find("resuming") == std::string::npos);
-  CHECK(again.find("at iteration 3") != std::string::npos);
+  CHECK(again.find("is not continued (only_positive_rewards_until_iteration changes the clip of "
+                   "iteration 2") != std::string::npos);
+  CHECK(again.find("at iteration 4") != std::string::npos);
 }

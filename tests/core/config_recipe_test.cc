@@ -13,7 +13,8 @@ TEST_CASE("A config recipe round-trips, with no, one or several overrides", "[co
   testing::TempDir dir("config_recipe");
   for (const ConfigRecipe& recipe :
        {ConfigRecipe{"", {}}, ConfigRecipe{"quick", {"train.max_iterations=2000"}},
-        ConfigRecipe{"configs/profiles/paper.yaml", {"seed=2", "env.num_envs=8"}}}) {
+        ConfigRecipe{"configs/profiles/paper.yaml", {"seed=2", "env.num_envs=8"}},
+        ConfigRecipe{"quick", {"", "name=a\nb", "name=\"quoted\", [x]", ""}}}) {
     const auto path = dir / "a.h5";
     {
       h5::Writer w(path);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/hdf5_file.h"
+#include "env/feet_air_time.h"
 #include "stages/train_expert_stage.h"
 #include "test_util.h"
 
@@ -38,14 +39,31 @@ TEST_CASE("play writes (steps x episodes x k) rollouts and a summary", "[stages]
   CHECK(r.ReadArray<double>("/rollout/joint_target_rad").dims == std::vector<hsize_t>{20, 3, 12});
   CHECK(r.ReadArray<uint8_t>("/rollout/foot_contact").dims == std::vector<hsize_t>{20, 3, 4});
   CHECK(r.ReadArray<uint8_t>("/summary/fell").size() == 3);
-  // The air-time term is (t_air - 0.5 s) summed over touch-downs: its sign is that of the mean
-  // t_air minus the target, and it is 0 without touch-downs.
-  CHECK(r.ReadScalar<double>("/summary/feet_air_time_term_per_s") == s.feet_air_time_term_per_s);
-  if (s.mean_touchdown_air_time_s == 0.0) {
-    CHECK(s.feet_air_time_term_per_s == 0.0);
-  } else {
-    CHECK((s.feet_air_time_term_per_s > 0.0) == (s.mean_touchdown_air_time_s > 0.5));
-    CHECK(s.mean_touchdown_air_time_s >= 0.02);  // at least one policy step
+  // The air-time figures, recomputed from the recorded contacts with the reward's bookkeeping
+  // (fed from the reset on, over each episode's live steps).
+  {
+    const auto contact = r.ReadArray<uint8_t>("/rollout/foot_contact").data;  // (20, 3, 4)
+    const auto alive = r.ReadArray<uint8_t>("/rollout/alive").data;           // (20, 3)
+    double sum_air_s = 0.0, term = 0.0;
+    long touchdowns = 0, live_steps = 0;
+    for (int i = 0; i < 3; ++i) {
+      mtac::env::FeetAirTime air(4);
+      for (int t = 0; t < 20 && alive[3 * t + i]; ++t) {
+        bool c[4];
+        for (int f = 0; f < 4; ++f) c[f] = contact[(3 * t + i) * 4 + f] != 0;
+        term += air.Update(c, 0.02, 0.5);
+        for (double a : air.last_swing_times_s())
+          if (a > 0.0) {
+            sum_air_s += a;
+            ++touchdowns;
+          }
+        ++live_steps;
+      }
+    }
+    REQUIRE(live_steps > 0);
+    CHECK(s.feet_air_time_term_per_s == Approx(term / (live_steps * 0.02)));
+    CHECK(s.mean_touchdown_air_time_s == Approx(touchdowns ? sum_air_s / touchdowns : 0.0));
+    CHECK(r.ReadScalar<double>("/summary/feet_air_time_term_per_s") == s.feet_air_time_term_per_s);
   }
   // The commanded velocity is recorded as given.
   const auto command = r.ReadArray<double>("/rollout/command").data;

@@ -5,8 +5,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
+#include "core/up_to_date.h"
 #include "stages/policy_file.h"
 #include "stages/train_expert_continuation.h"
 #include "test_util.h"
@@ -189,8 +192,9 @@ TEST_CASE("A run continues under schedules changed after its last iteration, as 
   Train(extended(5), straight, false);
   Train(Tiny(2), continued, false);
   CHECK(ContinuationProblem(Tiny(2), extended(5), 2).empty());
-  CHECK(ContinuesStoredRun(continued, extended(5)));
-  CHECK_FALSE(ContinuesStoredRun(continued, extended(2)));  // nothing left to train
+  CHECK(StoredRunProblem(continued, extended(5)).empty());
+  CHECK_THAT(StoredRunProblem(continued, extended(2)),
+             Catch::Contains("it has 2 iterations, train.max_iterations is 2"));
   Train(extended(5), continued, true);
   for (const char* name : {"/actor/layer_0/weight", "/critic/layer_0/weight", "/policy/std"}) {
     INFO(name);
@@ -200,7 +204,9 @@ TEST_CASE("A run continues under schedules changed after its last iteration, as 
         Read<double>(continued, "/log/mean_step_reward"));
   // The policy file now carries B's config and fingerprint: B finds it up to date.
   CHECK(LoadPolicy(continued).config.only_positive_rewards_until_iteration == 3);
-  CHECK_FALSE(ContinuesStoredRun(continued, extended(5)));
+  const TrainExpertConfig b = extended(5);
+  CHECK(mtac::CheckFreshness(continued, TrainExpertHeader(b, mtac::config::ToYaml(b), true, -1))
+            .freshness == mtac::Freshness::kUpToDate);
   // Changes that reach a trained iteration are refused, naming the first one.
   CHECK_THAT(ContinuationProblem(Tiny(3), extended(5), 3),
              Catch::Contains("reward_schedule changes the scales of iteration 3, which the "
@@ -212,8 +218,34 @@ TEST_CASE("A run continues under schedules changed after its last iteration, as 
                              "iteration 3"));
   TrainExpertConfig other = extended(5);
   other.env.rewards.scales.torques = -1.0;
-  CHECK_THAT(ContinuationProblem(Tiny(2), other, 2), Catch::Contains("another config"));
-  CHECK_FALSE(ContinuesStoredRun(dir / "missing.h5", extended(5)));
+  CHECK_THAT(ContinuationProblem(Tiny(2), other, 2),
+             Catch::Contains("another config: env.rewards.scales.torques is -1.0 here, -1e-05 in "
+                             "the file"));
+  CHECK_THAT(StoredRunProblem(dir / "missing.h5", extended(5)), Catch::Contains("no such file"));
+}
+
+TEST_CASE("A run whose inputs changed since it was written is neither continued nor resumed",
+          "[stages][train_expert][resume]") {
+  mtac::testing::TempDir dir("train_expert_stale_input");
+  const auto urdf = dir / "robot.urdf";
+  std::filesystem::copy_file(std::string(MTAC_SOURCE_DIR) + "/configs/robots/anymal_c.urdf", urdf);
+  auto config = [&](int iterations) {
+    TrainExpertConfig c = Tiny(iterations);
+    c.sim.urdf = urdf.string();
+    return c;
+  };
+  const auto out = dir / "run.h5";
+  Train(config(2), out, false);
+  TrainExpertConfig later = config(4);
+  later.only_positive_rewards_until_iteration = 3;
+  CHECK(StoredRunProblem(out, later).empty());
+  {  // the robot file changes: the stored run is no longer one of this robot
+    std::ofstream append(urdf, std::ios::app);
+    append << "<!-- edited -->\n";
+  }
+  CHECK_THAT(StoredRunProblem(out, later),
+             Catch::Contains("written by another stage version or from other inputs"));
+  CHECK_THROWS_WITH(Train(config(4), out, true), Catch::Contains("cannot resume: it was written"));
 }
 
 TEST_CASE("Bad input fails before training, naming the file", "[stages][train_expert]") {
