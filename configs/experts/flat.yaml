@@ -5,8 +5,8 @@
 # Gait (docs/training.md, "Flat ground"): the feet-air-time scale is raised to 10 while the robot
 # learns to walk (iterations 451-651). From iteration 2001 the reward is no longer clipped at zero:
 # the clip had hidden the air-time penalty of every touch-down, which outweighs a step's positive
-# terms. The scale then goes to 18 (iterations 2751-2850). The swings grow from 0.26 s to 0.41 s
-# at 1 m/s and 0.61 s at 0.5 m/s, where the air-time term is positive.
+# terms. The scale then goes to 18 (iterations 2751-2850). At 1 m/s the swings grow from 0.27 s
+# to 0.37 s; at 0.5 m/s they reach 0.61 s, and there the air-time term is positive.
 name: flat
 seed: 1
 env:
