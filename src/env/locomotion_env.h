@@ -75,10 +75,9 @@ class LocomotionEnv final : public VecEnv {
   void SaveState(h5::Writer& writer, const std::string& group) const;
   void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
-  // Replaces the reward scales from the next step on (a reward curriculum; env/reward_schedule.h).
-  void SetRewardScales(const RewardScales& scales) { config_.rewards.scales = scales; }
-  // Switches the clip of each step's reward at zero on or off from the next step on.
-  void SetOnlyPositiveRewards(bool on) { config_.rewards.only_positive_rewards = on; }
+  // Replaces the reward settings from the next step on (a reward curriculum: scales that change
+  // with the iteration, the clip at zero ending; stages/train_expert_config.h RewardsAt).
+  void SetRewards(const RewardConfig& rewards) { config_.rewards = rewards; }
   int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }
   // The terrain the robots walk on; null on the plane.

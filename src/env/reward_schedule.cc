@@ -62,13 +62,4 @@ RewardScales ScheduledRewardScales(const RewardScales& base,
   return scales;
 }
 
-long FirstDifferingIteration(const RewardScales& base, const std::vector<RewardScaleRamp>& a,
-                             const std::vector<RewardScaleRamp>& b, long last_iteration) {
-  for (long iteration = 1; iteration <= last_iteration; ++iteration)
-    if (ScalesOf(ScheduledRewardScales(base, a, iteration)) !=
-        ScalesOf(ScheduledRewardScales(base, b, iteration)))
-      return iteration;
-  return 0;
-}
-
 }  // namespace mtac::env

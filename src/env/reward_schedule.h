@@ -38,10 +38,4 @@ std::string ValidateRewardSchedule(const std::vector<RewardScaleRamp>& ramps,
 RewardScales ScheduledRewardScales(const RewardScales& base,
                                    const std::vector<RewardScaleRamp>& ramps, long iteration);
 
-// The first iteration in [1, last_iteration] at which schedules `a` and `b` give different
-// scales, or 0 when they agree on all of them (a run of `a` up to last_iteration is then also a
-// run of `b`).
-long FirstDifferingIteration(const RewardScales& base, const std::vector<RewardScaleRamp>& a,
-                             const std::vector<RewardScaleRamp>& b, long last_iteration);
-
 }  // namespace mtac::env

@@ -2,6 +2,15 @@
 
 namespace mtac::stages {
 
+env::RewardConfig TrainExpertConfig::RewardsAt(long iteration) const {
+  env::RewardConfig rewards = env.rewards;
+  rewards.scales = env::ScheduledRewardScales(env.rewards.scales, reward_schedule, iteration);
+  rewards.only_positive_rewards =
+      env.rewards.only_positive_rewards && (only_positive_rewards_until_iteration == 0 ||
+                                            iteration <= only_positive_rewards_until_iteration);
+  return rewards;
+}
+
 std::string TrainExpertConfig::Validate() const {
   if (const std::string sim_problem = sim.Validate(); !sim_problem.empty()) return sim_problem;
   const long transitions = static_cast<long>(env.num_envs) * ppo.num_steps_per_env;

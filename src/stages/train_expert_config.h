@@ -62,12 +62,9 @@ struct TrainExpertConfig {
     }
   }
   std::string Validate() const;
-  // Whether iteration `iteration` (1-based) clips each step's reward at zero.
-  bool ClipsRewardsAt(long iteration) const {
-    return env.rewards.only_positive_rewards &&
-           (only_positive_rewards_until_iteration == 0 ||
-            iteration <= only_positive_rewards_until_iteration);
-  }
+  // The reward settings in force during iteration `iteration` (1-based): env.rewards with the
+  // scales of reward_schedule and the clip of only_positive_rewards_until_iteration.
+  env::RewardConfig RewardsAt(long iteration) const;
 };
 
 }  // namespace mtac::stages

@@ -5,7 +5,7 @@
 #include "core/hdf5_file.h"
 #include "core/up_to_date.h"
 #include "core/yaml_difference.h"
-#include "env/reward_schedule.h"
+#include "env/rewards.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::stages {
@@ -22,41 +22,41 @@ std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpe
            d.b +
            " in the file (only train.* and the schedules of later iterations "
            "may change)";
-  const long differs = env::FirstDifferingIteration(
-      config.env.rewards.scales, stored.reward_schedule, config.reward_schedule, iterations_done);
-  if (differs != 0)
-    return "reward_schedule changes the scales of iteration " + std::to_string(differs) +
-           ", which the policy has already trained (" + std::to_string(iterations_done) +
-           " iterations)";
-  for (long iteration = 1; iteration <= iterations_done; ++iteration)
-    if (stored.ClipsRewardsAt(iteration) != config.ClipsRewardsAt(iteration))
+  const std::string trained =
+      ", which the policy has already trained (" + std::to_string(iterations_done) + " iterations)";
+  for (long iteration = 1; iteration <= iterations_done; ++iteration) {
+    const env::RewardConfig a = stored.RewardsAt(iteration), b = config.RewardsAt(iteration);
+    if (env::ScalesOf(a.scales) != env::ScalesOf(b.scales))
+      return "reward_schedule changes the scales of iteration " + std::to_string(iteration) +
+             trained;
+    if (a.only_positive_rewards != b.only_positive_rewards)
       return "only_positive_rewards_until_iteration changes the clip of iteration " +
-             std::to_string(iteration) + ", which the policy has already trained (" +
-             std::to_string(iterations_done) + " iterations)";
+             std::to_string(iteration) + trained;
+  }
   return "";
 }
 
-std::string OwnStalenessProblem(const std::filesystem::path& out, const TrainExpertConfig& stored,
-                                const std::string& stored_yaml) {
-  const FreshnessCheck own = CheckFreshness(out, TrainExpertHeader(stored, stored_yaml, true, -1));
-  if (own.freshness == Freshness::kUpToDate || own.freshness == Freshness::kIncomplete) return "";
-  return "it was written by another stage version or from other inputs (" + own.reason + ")";
+std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config) {
+  const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
+  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
+      stored_yaml, reader.path().string() + ": config_yaml");
+  // The file must be current for its own config: same stage and schema versions, same inputs.
+  const FreshnessCheck own =
+      CheckFreshness(reader.path(), TrainExpertHeader(stored, stored_yaml, true, -1));
+  if (own.freshness != Freshness::kUpToDate && own.freshness != Freshness::kIncomplete)
+    return "it was written by another stage version or from other inputs (" + own.reason + ")";
+  return ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
 }
 
 std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config) {
   if (!std::filesystem::exists(out)) return "no such file";
   try {
     const h5::Reader reader(out);
-    const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
     const long iterations_done = reader.ReadScalar<int64_t>("/progress/iteration");
-    const TrainExpertConfig stored =
-        config::LoadFromText<TrainExpertConfig>(stored_yaml, out.string() + ": config_yaml");
-    if (std::string problem = OwnStalenessProblem(out, stored, stored_yaml); !problem.empty())
-      return problem;
     if (iterations_done >= config.train.max_iterations)
       return "it has " + std::to_string(iterations_done) + " iterations, train.max_iterations is " +
              std::to_string(config.train.max_iterations);
-    return ContinuationProblem(stored, config, iterations_done);
+    return ResumeProblem(reader, config);
   } catch (const Error& e) {
     return std::string("not a readable policy file: ") + e.what();
   }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/hdf5_file.h"
 #include "stages/train_expert_config.h"
 
 namespace mtac::stages {
@@ -17,14 +18,13 @@ namespace mtac::stages {
 std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
                                 long iterations_done);
 
-// "" when the policy file `out`, written for `stored` (its config_yaml `stored_yaml`), is current
-// for that config: same stage and schema versions, same input files. Else why not.
-std::string OwnStalenessProblem(const std::filesystem::path& out, const TrainExpertConfig& stored,
-                                const std::string& stored_yaml);
+// "" when the policy file open in `reader` holds a run that `config` continues: current for its
+// own config (same stage and schema versions, same input files) and trained with a config that
+// `config` continues (ContinuationProblem). Else why not, in one line.
+std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config);
 
-// "" when the policy file `out` holds a run that `config` continues and has not finished: current
-// for its own config (OwnStalenessProblem), from a config that `config` continues, and fewer than
-// config.train.max_iterations iterations long. Else why not, in one line.
+// As ResumeProblem for the file `out`, which must also be fewer than config.train.max_iterations
+// iterations long (something left to train).
 std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config);
 
 }  // namespace mtac::stages

@@ -98,14 +98,7 @@ std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
 
 // The stored run must be one that `config` continues (stages/train_expert_continuation.h).
 void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
-  const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
-  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
-      stored_yaml, reader.path().string() + ": config_yaml");
-  std::string problem = OwnStalenessProblem(reader.path(), stored, stored_yaml);
-  if (problem.empty())
-    problem =
-        ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
-  if (!problem.empty())
+  if (const std::string problem = ResumeProblem(reader, config); !problem.empty())
     throw Error(reader.path().string() + ": cannot resume: " + problem +
                 "; run without --resume to start again");
 }
@@ -181,10 +174,7 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
   while (runner.iteration() < config.train.max_iterations) {
     // The scales of the iteration about to run (its number in the log is iteration() + 1); a
     // function of the iteration alone, so that a resumed run continues the same schedule.
-    if (!config.reward_schedule.empty())
-      environment.SetRewardScales(env::ScheduledRewardScales(
-          config.env.rewards.scales, config.reward_schedule, runner.iteration() + 1));
-    environment.SetOnlyPositiveRewards(config.ClipsRewardsAt(runner.iteration() + 1));
+    environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     const rl::IterationStats it = runner.RunIteration();
     const env::EnvStatistics s = environment.TakeStatistics();
     const double wall =

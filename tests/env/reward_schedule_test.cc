@@ -5,7 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-using mtac::env::FirstDifferingIteration;
 using mtac::env::RewardScaleRamp;
 using mtac::env::RewardScales;
 using mtac::env::ScheduledRewardScales;
@@ -61,22 +60,4 @@ TEST_CASE("Unknown terms and reversed ramps are rejected, naming the entry",
   CHECK_THAT(ValidateRewardSchedule({{"torques", 0.0, 20, 10}}, "reward_schedule"),
              Catch::Contains("reward_schedule[0].end_iteration: expected at least start_iteration "
                              "(20), got 10"));
-}
-
-TEST_CASE("Two schedules agree up to the first iteration where a scale differs",
-          "[env][reward_schedule]") {
-  RewardScales base;
-  base.feet_air_time = 1.0;
-  const std::vector<RewardScaleRamp> ramp = {{"feet_air_time", 10.0, 451, 651}};
-  CHECK(FirstDifferingIteration(base, ramp, ramp, 3000) == 0);
-  // A ramp leaves its start iteration at the base value: the first change is one later.
-  CHECK(FirstDifferingIteration(base, {}, ramp, 3000) == 452);
-  CHECK(FirstDifferingIteration(base, {}, ramp, 451) == 0);
-  // Extending the curriculum after iteration 2000 keeps a 2000-iteration run valid.
-  std::vector<RewardScaleRamp> extended = ramp;
-  extended.push_back({"feet_air_time", 20.0, 2001, 2001});
-  CHECK(FirstDifferingIteration(base, ramp, extended, 2000) == 0);
-  CHECK(FirstDifferingIteration(base, ramp, extended, 2500) == 2001);
-  // A ramp to the value already in force changes nothing.
-  CHECK(FirstDifferingIteration(base, {}, {{"torques", base.torques, 5, 9}}, 100) == 0);
 }

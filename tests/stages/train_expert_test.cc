@@ -164,8 +164,8 @@ TEST_CASE("Ending the reward clip lets negative step rewards through from that i
   TrainExpertConfig c = Tiny(3);
   c.env.rewards.scales.torques = -1.0;  // outweighs every positive term at every step
   c.only_positive_rewards_until_iteration = 1;
-  CHECK(c.ClipsRewardsAt(1));
-  CHECK_FALSE(c.ClipsRewardsAt(2));
+  CHECK(c.RewardsAt(1).only_positive_rewards);
+  CHECK_FALSE(c.RewardsAt(2).only_positive_rewards);
   Train(c, dir / "clip.h5", false);
   const auto reward = Read<double>(dir / "clip.h5", "/log/mean_step_reward");
   REQUIRE(reward.size() == 3);
@@ -222,6 +222,33 @@ TEST_CASE("A run continues under schedules changed after its last iteration, as 
              Catch::Contains("another config: env.rewards.scales.torques is -1.0 here, -1e-05 in "
                              "the file"));
   CHECK_THAT(StoredRunProblem(dir / "missing.h5", extended(5)), Catch::Contains("no such file"));
+}
+
+TEST_CASE("A schedule continues a run when it agrees with it on every trained iteration",
+          "[stages][train_expert][resume]") {
+  TrainExpertConfig ramp = Tiny(3000);
+  ramp.env.rewards.scales.feet_air_time = 1.0;
+  ramp.reward_schedule = {{"feet_air_time", 10.0, 451, 651}};
+  CHECK(ContinuationProblem(ramp, ramp, 3000).empty());
+  // A ramp leaves its start iteration at the base value: the first change is one later.
+  const TrainExpertConfig fixed = [&] {
+    TrainExpertConfig c = ramp;
+    c.reward_schedule.clear();
+    return c;
+  }();
+  CHECK(ContinuationProblem(fixed, ramp, 451).empty());
+  CHECK_THAT(ContinuationProblem(fixed, ramp, 3000),
+             Catch::Contains("changes the scales of iteration 452"));
+  // Extending the curriculum after iteration 2000 keeps a 2000-iteration run valid.
+  TrainExpertConfig extended = ramp;
+  extended.reward_schedule.push_back({"feet_air_time", 20.0, 2001, 2001});
+  CHECK(ContinuationProblem(ramp, extended, 2000).empty());
+  CHECK_THAT(ContinuationProblem(ramp, extended, 2500),
+             Catch::Contains("changes the scales of iteration 2001"));
+  // A ramp to the value already in force changes nothing.
+  TrainExpertConfig same_value = fixed;
+  same_value.reward_schedule = {{"torques", fixed.env.rewards.scales.torques, 5, 9}};
+  CHECK(ContinuationProblem(fixed, same_value, 100).empty());
 }
 
 TEST_CASE("A run whose inputs changed since it was written is neither continued nor resumed",
