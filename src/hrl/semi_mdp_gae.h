@@ -7,8 +7,9 @@
 //   A_k     = delta_k + (gamma^tau_k lambda) (1 - d_k) A_{k+1}
 //   G_k     = A_k + V_k
 // Transitions are stored decision-major (row k * num_envs + i); V after a robot's last
-// transition is last_values[i]. A decision cut by the episode time limit is bootstrapped by the
-// caller (R_k += gamma^tau_k V(s_k)) and flagged done.
+// transition is last_values[i]. A decision cut by the episode time limit after tau_k steps is
+// bootstrapped by the caller with the value of the state where it was cut
+// (R_k += gamma^tau_k V(s_cut)) and flagged done.
 
 #include <cstdint>
 

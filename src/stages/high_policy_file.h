@@ -17,7 +17,8 @@ namespace mtac::stages {
 
 inline constexpr char kHighPolicySchema[] = "mtac.high_policy";
 inline constexpr int64_t kHighPolicySchemaVersion = 1;
-inline constexpr int64_t kTrainHighStageVersion = 1;
+// 2: a decision cut by the time limit is bootstrapped with the value where it was cut.
+inline constexpr int64_t kTrainHighStageVersion = 2;
 
 struct LoadedHighPolicy {
   std::filesystem::path path;

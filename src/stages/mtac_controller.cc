@@ -40,21 +40,27 @@ void MtacController::ResetRobot(int i) {
 const std::vector<int>& MtacController::FindDueRobots(const env::LocomotionEnv& env,
                                                       std::span<const float> observations) {
   due_.clear();
-  const int obs_size = experts_->policies.front().observation_size;
-  const terrain::TerrainMap* map = env.terrain();
-  const terrain::Heightfield* heights = map ? &map->heightfield : nullptr;
   for (int i = 0; i < num_robots_; ++i) {
     if (!clocks_[i].due()) continue;
     due_.push_back(i);
-    const sim::RobotData& d = env.batch().data(i);
-    const Eigen::Vector3d forward = sim::q_GB(d).normalized().toRotationMatrix().col(0);
-    observation_.Build(
-        observations.subspan(static_cast<size_t>(i) * obs_size, obs_size), previous_expert_[i],
-        sim::p_GB_G(d), std::atan2(forward.y(), forward.x()), heights,
+    BuildHighObservation(
+        env, observations, i,
         std::span<float>(high_observations_)
             .subspan(static_cast<size_t>(i) * observation_.size(), observation_.size()));
   }
   return due_;
+}
+
+void MtacController::BuildHighObservation(const env::LocomotionEnv& env,
+                                          std::span<const float> observations, int i,
+                                          std::span<float> out) const {
+  const int obs_size = experts_->policies.front().observation_size;
+  const terrain::TerrainMap* map = env.terrain();
+  const sim::RobotData& d = env.batch().data(i);
+  const Eigen::Vector3d forward = sim::q_GB(d).normalized().toRotationMatrix().col(0);
+  observation_.Build(observations.subspan(static_cast<size_t>(i) * obs_size, obs_size),
+                     previous_expert_[i], sim::p_GB_G(d), std::atan2(forward.y(), forward.x()),
+                     map ? &map->heightfield : nullptr, out);
 }
 
 void MtacController::Decide(int i, std::span<const float> high_action) {

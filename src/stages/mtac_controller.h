@@ -47,6 +47,10 @@ class MtacController {
   // (num_robots x experts' observation size).
   const std::vector<int>& FindDueRobots(const env::LocomotionEnv& env,
                                         std::span<const float> observations);
+  // Writes robot i's high-level observation at the current state into `out`
+  // (high_observation_size()), as FindDueRobots does for due robots.
+  void BuildHighObservation(const env::LocomotionEnv& env, std::span<const float> observations,
+                            int i, std::span<float> out) const;
   std::span<const float> high_observation(int i) const {
     return std::span<const float>(high_observations_)
         .subspan(static_cast<size_t>(i) * observation_.size(), observation_.size());

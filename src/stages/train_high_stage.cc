@@ -172,6 +172,7 @@ class HighLevelTrainer {
   void DecideDue(Group& g, IterationCounts& counts);
   void AfterStep(Group& g, int group_index, IterationCounts& counts);
   void FinishTransition(RobotState& r, int robot, bool done, float next_value);
+  void BootstrapTimeOuts();
 
   TrainHighConfig config_;
   std::shared_ptr<const ExpertSet> experts_;
@@ -191,6 +192,14 @@ class HighLevelTrainer {
   rl::MlpWorkspace actor_ws_, critic_ws_;
   std::vector<float> batch_obs_;     // (num_robots x high observation size)
   std::vector<float> batch_action_;  // (high action size)
+  // Decisions of one group cut by the time limit this step: their storage rows, the discount
+  // gamma^tau from the decision's start to the cut, and the high-level observations at the cut.
+  struct CutDecision {
+    int64_t row;
+    double discount;
+  };
+  std::vector<CutDecision> cut_decisions_;
+  std::vector<float> cut_obs_;  // (num_robots x high observation size)
   int64_t iteration_ = 0;
 };
 
@@ -266,6 +275,8 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
   critic_ws_ = rl::MlpWorkspace(ppo_->model().critic().shape(), num_robots_);
   batch_obs_.resize(static_cast<size_t>(num_robots_) * obs_size);
   batch_action_.resize(act_size);
+  cut_decisions_.reserve(num_robots_);
+  cut_obs_.resize(static_cast<size_t>(num_robots_) * obs_size);
   durations_.resize(static_cast<size_t>(config.ppo.num_steps_per_env) * num_robots_);
   last_values_.resize(num_robots_);
   robots_.resize(num_robots_);
@@ -449,8 +460,13 @@ void HighLevelTrainer::AfterStep(Group& g, int group_index, IterationCounts& cou
     const int expert = g.controller->decision(j).expert;
     ++counts.family_expert_steps[FamilyAt(g, p.x(), p.y())][expert];
     if (fell || reached || out || time_out) {
-      if (time_out && r.row >= 0)  // cut by the time limit: bootstrap with V(s_k)
-        r.reward_sum += r.discount * ppo_->storage().values_[r.row];
+      if (time_out && r.row >= 0) {  // cut by the time limit: bootstrap with V(s_cut), below
+        const int size = high_observation_size();
+        g.controller->BuildHighObservation(
+            *g.env, g.observations, j,
+            std::span<float>(cut_obs_).subspan(cut_decisions_.size() * size, size));
+        cut_decisions_.push_back({r.row, r.discount});
+      }
       FinishTransition(r, robot, /*done=*/true, 0.0f);
       ++counts.episodes;
       ++counts.group_episodes[group_index];
@@ -464,7 +480,25 @@ void HighLevelTrainer::AfterStep(Group& g, int group_index, IterationCounts& cou
       restarted = true;
     }
   }
+  BootstrapTimeOuts();
   if (restarted) g.env->GetObservations(g.observations);
+}
+
+// A decision cut by the episode's time limit is stored as done, its return completed with the
+// critic's value of the state where it was cut: R_k += gamma^tau V(s_cut) (rsl_rl's time-out
+// bootstrap, over a decision).
+void HighLevelTrainer::BootstrapTimeOuts() {
+  if (cut_decisions_.empty()) return;
+  const int n = static_cast<int>(cut_decisions_.size());
+  const rl::ActorCritic& model = ppo_->model();
+  model.critic().Forward(
+      model.params(), rl::ConstMatrixMap(cut_obs_.data(), n, high_observation_size()), critic_ws_);
+  const rl::ConstMatrixMap values = critic_ws_.output();
+  rl::RolloutStorage& s = ppo_->storage();
+  for (int k = 0; k < n; ++k)
+    s.rewards_[cut_decisions_[k].row] +=
+        static_cast<float>(cut_decisions_[k].discount * values(k, 0));
+  cut_decisions_.clear();
 }
 
 std::vector<std::string> HighLevelTrainer::LogColumns() const {

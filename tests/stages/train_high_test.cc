@@ -187,6 +187,36 @@ TEST_CASE("blend with one-hot weights equals that expert", "[stages][train_high]
   CHECK(actions == expected);
 }
 
+TEST_CASE("The high-level observation of any moment is the one a decision there would see",
+          "[stages][train_high][controller]") {
+  // train-high bootstraps a decision cut by the time limit with the critic's value of this
+  // observation at the cut.
+  auto experts = std::make_shared<const ExpertSet>(LoadExperts({Experts().a, Experts().b}));
+  PlaneEnv plane(*experts, 2);
+  mtac::hrl::ControllerConfig config;
+  config.observation = "compact_15";  // 12 base values, then the previous expert's one-hot
+  MtacController controller(experts, config, 2, 0.02);
+  REQUIRE(controller.high_observation_size() == 14);
+  std::vector<float> obs(2 * 48), now(14);
+  plane.env->GetObservations(obs);
+  REQUIRE(controller.FindDueRobots(*plane.env, obs).size() == 2);
+  for (int i = 0; i < 2; ++i) {
+    controller.BuildHighObservation(*plane.env, obs, i, now);
+    const auto due_obs = controller.high_observation(i);
+    CHECK(now == std::vector<float>(due_obs.begin(), due_obs.end()));
+    CHECK(now[12] == 0.0f);  // no previous expert at an episode start
+    CHECK(now[13] == 0.0f);
+  }
+  const float prefer_b[] = {0.2f, 0.9f, 0.0f};  // confidences, then the duration output
+  controller.Decide(1, prefer_b);
+  controller.BuildHighObservation(*plane.env, obs, 1, now);  // robot 1, after choosing b
+  CHECK(now[12] == 0.0f);
+  CHECK(now[13] == 1.0f);
+  const auto robot_1 = std::span<const float>(obs).subspan(48, 12);
+  CHECK(std::vector<float>(now.begin(), now.begin() + 12) ==
+        std::vector<float>(robot_1.begin(), robot_1.end()));
+}
+
 TEST_CASE("Missing or incompatible experts fail before training starts",
           "[stages][train_high][errors]") {
   mtac::testing::TempDir dir("train_high_errors");
