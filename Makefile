@@ -93,8 +93,8 @@ all-experiments: build
 include $(wildcard experiments/*/experiment.mk)
 
 # The flat-ground walking milestone (not part of the paper's tables); the committed policy ran
-# 3250 iterations at the quick profile (docs/training.md, "Flat ground").
-FLAT_ITERATIONS := $(if $(filter quick,$(PROFILE)),--set train.max_iterations=3250,)
+# 5250 iterations at the quick profile (docs/training.md, "Flat ground").
+FLAT_ITERATIONS := $(if $(filter quick,$(PROFILE)),--set train.max_iterations=5250,)
 flat: build
 	$(MTAC) train-expert --config configs/experts/flat.yaml --profile $(PROFILE) \
 	  $(FLAT_ITERATIONS) --out $(POLICY_DIR)/flat$(SUFFIX).h5 $(STAGE_FLAGS)

@@ -5,8 +5,9 @@
 # Gait (docs/training.md, "Flat ground"): the feet-air-time scale is raised to 10 while the robot
 # learns to walk (iterations 451-651). From iteration 2001 the reward is no longer clipped at zero:
 # the clip had hidden the air-time penalty of every touch-down, which outweighs a step's positive
-# terms. The scale then goes to 18 (iterations 2751-2850). At 1 m/s the swings grow from 0.27 s
-# to 0.37 s; at 0.5 m/s they reach 0.61 s, and there the air-time term is positive.
+# terms. The air-time scale then goes to 25 (iterations 2751-2850), the lin_vel_z penalty from
+# -2 to -0.5 (3251-3300: trot strides with a short flight phase), and the air-time scale to 35
+# (4251-4350). At 1 m/s the swings grow from 0.27 s to 0.47 s and the air-time term is positive.
 name: flat
 seed: 1
 env:
@@ -29,7 +30,9 @@ ppo:
   init_noise_std: 0.3
 reward_schedule:
   - {term: feet_air_time, scale: 10.0, start_iteration: 451, end_iteration: 651}
-  - {term: feet_air_time, scale: 18.0, start_iteration: 2751, end_iteration: 2850}
+  - {term: feet_air_time, scale: 25.0, start_iteration: 2751, end_iteration: 2850}
+  - {term: lin_vel_z, scale: -0.5, start_iteration: 3251, end_iteration: 3300}
+  - {term: feet_air_time, scale: 35.0, start_iteration: 4251, end_iteration: 4350}
 only_positive_rewards_until_iteration: 2000
-# The committed policy ran 3250 iterations at the quick profile: `make flat` passes
-# --set train.max_iterations=3250 (profiles set the budget).
+# The committed policy ran 5250 iterations at the quick profile: `make flat` passes
+# --set train.max_iterations=5250 (profiles set the budget).
