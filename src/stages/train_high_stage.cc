@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -154,8 +155,9 @@ class HighLevelTrainer {
   HighLevelTrainer(const TrainHighConfig& config, int num_threads);
 
   // One PPO iteration: collection of num_steps_per_env decisions per robot, then the update.
-  std::vector<double> RunIteration(double wall_offset_s,
-                                   std::chrono::steady_clock::time_point start);
+  std::vector<double> RunIteration(
+      double wall_offset_s, std::chrono::steady_clock::time_point start,
+      const std::function<void(const rl::RolloutStorage&)>& on_rollout);
   std::vector<std::string> LogColumns() const;
   void Save(h5::Writer& w) const;
   void Load(const h5::Reader& r);
@@ -516,8 +518,9 @@ std::vector<std::string> HighLevelTrainer::LogColumns() const {
   return c;
 }
 
-std::vector<double> HighLevelTrainer::RunIteration(double wall_offset_s,
-                                                   std::chrono::steady_clock::time_point start) {
+std::vector<double> HighLevelTrainer::RunIteration(
+    double wall_offset_s, std::chrono::steady_clock::time_point start,
+    const std::function<void(const rl::RolloutStorage&)>& on_rollout) {
   const auto t0 = std::chrono::steady_clock::now();
   const int num_experts = experts_->size();
   IterationCounts counts;
@@ -550,6 +553,7 @@ std::vector<double> HighLevelTrainer::RunIteration(double wall_offset_s,
   const auto t1 = std::chrono::steady_clock::now();
   // Semi-MDP returns and advantages, then rsl_rl's PPO update on the decisions.
   rl::RolloutStorage& s = ppo_->storage();
+  if (on_rollout) on_rollout(s);
   std::copy(ppo_->model().action_std(), ppo_->model().action_std() + s.action_size(),
             s.action_std_.begin());
   hrl::SemiMdpGaeInputs in;
@@ -728,7 +732,7 @@ TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& 
   const int64_t first = trainer.iteration();
   const auto session_start = std::chrono::steady_clock::now();
   while (trainer.iteration() < config.train.max_iterations) {
-    const std::vector<double> row = trainer.RunIteration(wall_offset_s, start);
+    const std::vector<double> row = trainer.RunIteration(wall_offset_s, start, options.on_rollout);
     log.Append(row);
     summary.final_mean_return = row[index("mean_return")];
     summary.final_success_rate = row[index("success_rate")];

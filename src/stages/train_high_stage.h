@@ -6,11 +6,16 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/config_recipe.h"
 #include "core/provenance.h"
 #include "stages/train_high_config.h"
+
+namespace mtac::rl {
+class RolloutStorage;
+}
 
 namespace mtac::stages {
 
@@ -21,6 +26,9 @@ struct TrainHighOptions {
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
   ConfigRecipe recipe;  // how the config was composed (--profile, --set), recorded in the file
+  // Sees each iteration's recorded decisions (rows k * num_robots + robot; rewards R_k with any
+  // time-out bootstrap, dones, values V(s_k)) before returns are computed. For tests.
+  std::function<void(const rl::RolloutStorage&)> on_rollout;
 };
 
 struct TrainHighSummary {

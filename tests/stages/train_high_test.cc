@@ -2,15 +2,18 @@
 // and blend against the experts' own actions, clear errors for missing or incompatible experts,
 // resume equal to an uninterrupted run bit for bit, play with a high-level policy, and on a smoke
 // setting (a walking expert against a barely trained one on flat ground) a selector that learns to
-// prefer the walker.
+// prefer the walker; a decision cut by the time limit bootstrapped with the value at the cut.
 
 #include "stages/train_high_stage.h"
+
+#include <cmath>
 
 #include <catch2/catch.hpp>
 
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "env/evaluation_config.h"
+#include "rl/rollout_storage.h"
 #include "sim/robot_model.h"
 #include "stages/expert_set.h"
 #include "stages/high_policy_file.h"
@@ -215,6 +218,63 @@ TEST_CASE("The high-level observation of any moment is the one a decision there 
   const auto robot_1 = std::span<const float>(obs).subspan(48, 12);
   CHECK(std::vector<float>(now.begin(), now.begin() + 12) ==
         std::vector<float>(robot_1.begin(), robot_1.end()));
+}
+
+TEST_CASE("A decision cut by the time limit is bootstrapped with the value where it was cut",
+          "[stages][train_high][bootstrap]") {
+  // Run A: every robot's first decision holds 4 tau steps but the episode ends after tau steps.
+  // Run B: the same start with decisions of tau steps and a long episode, so B's first decision
+  // covers the same tau steps and its second one is taken in the state where A was cut. Then
+  // R_A = R_B,1 + gamma^tau V_B,2, with V_B,2 the critic's value of that decision's observation.
+  mtac::testing::TempDir dir("train_high_bootstrap");
+  const auto& e = Experts();
+  const auto& sim = LoadExperts({e.a, e.b}).low_level_config().sim;
+  const double dt_s = sim.dt_s * sim.decimation;
+  const int tau = 5;
+  auto config = [&](double d_s, double episode_s, int decisions) {
+    TrainHighConfig c = TinyHigh({e.a, e.b}, 1);
+    c.controller.d_min_s = d_s;  // a fixed duration: no duration output, same action size
+    c.controller.d_max_s = d_s;
+    c.episodes.episode_length_s = episode_s;
+    c.episodes.goal_distance_m = 100.0;
+    c.ppo.num_steps_per_env = decisions;
+    return c;
+  };
+  struct Seen {
+    std::vector<float> rewards, values;
+    std::vector<uint8_t> dones;
+  };
+  auto collect = [&](const TrainHighConfig& c, const std::string& name) {
+    Seen seen;
+    TrainHighOptions o;
+    o.out = dir / name;
+    o.quiet = true;
+    o.num_threads = 1;
+    o.on_rollout = [&](const mtac::rl::RolloutStorage& s) {
+      seen.rewards = s.rewards_;
+      seen.values = s.values_;
+      seen.dones = s.dones_;
+    };
+    RunTrainHigh(c, mtac::config::ToYaml(c), o);
+    return seen;
+  };
+  const TrainHighConfig config_a = config(4 * tau * dt_s, tau * dt_s, 1);
+  const Seen a = collect(config_a, "a.h5");
+  const Seen b = collect(config(tau * dt_s, 6.0, 2), "b.h5");
+  const int n = 4;
+  REQUIRE(a.rewards.size() == static_cast<size_t>(n));
+  REQUIRE(b.rewards.size() == static_cast<size_t>(2 * n));
+  const double discount = std::pow(config_a.ppo.gamma, tau);
+  for (int i = 0; i < n; ++i) {
+    INFO("robot " << i);
+    REQUIRE(b.dones[i] == 0);           // B's first decision ended by its duration, not by a fall
+    CHECK(a.dones[i] == 1);             // A's was cut and counts as done
+    CHECK(a.values[i] == b.values[i]);  // the same start, the same critic
+    CHECK(a.rewards[i] ==
+          Approx(b.rewards[i] + discount * b.values[n + i]).epsilon(1e-5).margin(1e-6));
+    // Not the value at the decision's start (the bootstrap of train-high stage version 1).
+    CHECK(a.rewards[i] != Approx(b.rewards[i] + discount * b.values[i]).epsilon(1e-5).margin(1e-6));
+  }
 }
 
 TEST_CASE("Missing or incompatible experts fail before training starts",
