@@ -6,7 +6,7 @@
 # learns to walk (iterations 451-651). From iteration 2001 the reward is no longer clipped at zero:
 # the clip had hidden the air-time penalty of every touch-down, which outweighs a step's positive
 # terms. The air-time scale then goes to 25 (iterations 2751-2850), the lin_vel_z penalty from
-# -2 to -0.5 (3251-3300: trot strides with a short flight phase), and the air-time scale to 35
+# -2 to -0.5 (3251-3300: longer trot strides bob the base more), and the air-time scale to 35
 # (4251-4350). At 1 m/s the swings grow from 0.27 s to 0.47 s and the air-time term is positive.
 name: flat
 seed: 1
