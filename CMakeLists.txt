@@ -32,20 +32,20 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Catch2 2 REQUIRED)
 
-# Simbody for src/sim: "release" = the Release build made by scripts/build_simbody.sh (the default
-# when found), "system" = Debian's checked libsimbody. NDEBUG must match the library (MTAC_SIMBODY_NDEBUG).
+# Simbody for src/sim: "release" = the Release build made by scripts/build_simbody.sh (the default;
+# `make deps` makes it), "system" = a Simbody found elsewhere (for example Debian's checked
+# libsimbody-dev, installed by hand; no longer a dependency). NDEBUG must match the library
+# (MTAC_SIMBODY_NDEBUG).
 set(MTAC_SIMBODY_RELEASE_PREFIX "/opt/mtac/simbody-3.7-release" CACHE PATH "Release Simbody prefix")
-set(MTAC_SIMBODY "auto" CACHE STRING "Simbody to link: release, system or auto")
+set(MTAC_SIMBODY "auto" CACHE STRING "Simbody to link: release, system or auto (= release)")
 set_property(CACHE MTAC_SIMBODY PROPERTY STRINGS auto release system)
 set(_mtac_simbody_choice ${MTAC_SIMBODY})
 if(_mtac_simbody_choice STREQUAL "auto")
-  if(EXISTS ${MTAC_SIMBODY_RELEASE_PREFIX}/.mtac-simbody-release.stamp)
-    set(_mtac_simbody_choice release)
-  else()
-    set(_mtac_simbody_choice system)
-    message(WARNING "Release Simbody not found at ${MTAC_SIMBODY_RELEASE_PREFIX} (run make deps); "
-                    "using Debian's checked libsimbody, 1.4-1.9x slower")
+  if(NOT EXISTS ${MTAC_SIMBODY_RELEASE_PREFIX}/.mtac-simbody-release.stamp)
+    message(FATAL_ERROR "Release Simbody not found at ${MTAC_SIMBODY_RELEASE_PREFIX}: run `make deps` "
+                        "(scripts/build_simbody.sh), or configure with -DMTAC_SIMBODY=system")
   endif()
+  set(_mtac_simbody_choice release)
 endif()
 if(_mtac_simbody_choice STREQUAL "release")
   set(Simbody_DIR ${MTAC_SIMBODY_RELEASE_PREFIX}/lib/cmake/simbody CACHE PATH "" FORCE)
@@ -59,6 +59,33 @@ else()
   set(MTAC_SIMBODY_NDEBUG OFF)
 endif()
 message(STATUS "mtac: Simbody ${_mtac_simbody_choice} (${Simbody_ROOT_DIR}), NDEBUG ${MTAC_SIMBODY_NDEBUG}")
+
+# Math libraries (docs/building.md, "Math libraries"): Simbody calls LAPACK and BLAS on the step
+# path, and results depend on which implementation runs. Every executable names the reference
+# BLAS / LAPACK directories and Simbody's lib/ in DT_RPATH (not RUNPATH): the dynamic linker
+# searches DT_RPATH before LD_LIBRARY_PATH and the ld.so cache, for the libraries the executable
+# loads and for theirs, so neither Debian's libblas.so.3 alternative (switched by installing
+# OpenBLAS) nor LD_LIBRARY_PATH changes the numbers. LD_PRELOAD still would; nothing else does.
+set(MTAC_REFERENCE_BLAS_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/blas" CACHE PATH
+    "Directory of the reference libblas.so.3 (Debian libblas3)")
+set(MTAC_REFERENCE_LAPACK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/lapack" CACHE PATH
+    "Directory of the reference liblapack.so.3 (Debian liblapack3)")
+foreach(_lib blas lapack)
+  string(TOUPPER ${_lib} _LIB)
+  if(NOT EXISTS ${MTAC_REFERENCE_${_LIB}_DIR}/lib${_lib}.so.3)
+    message(FATAL_ERROR "reference ${_LIB} not found: ${MTAC_REFERENCE_${_LIB}_DIR}/lib${_lib}.so.3 "
+                        "is missing; run `make deps` (installs lib${_lib}3)")
+  endif()
+endforeach()
+set(_mtac_rpath ${MTAC_REFERENCE_LAPACK_DIR} ${MTAC_REFERENCE_BLAS_DIR})
+if(_mtac_simbody_choice STREQUAL "release")
+  list(PREPEND _mtac_rpath ${MTAC_SIMBODY_RELEASE_PREFIX}/lib)
+endif()
+set(CMAKE_SKIP_BUILD_RPATH OFF)
+set(CMAKE_BUILD_RPATH ${_mtac_rpath})
+add_link_options(LINKER:--disable-new-dtags)
+message(STATUS "mtac: DT_RPATH ${_mtac_rpath}")
+
 find_package(urdfdom REQUIRED)
 
 # Compile warnings for mtac's own code only.

@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
 # Builds Simbody 3.7 in Release (-O2 -DNDEBUG) from Debian's own source package and installs it
 # outside the source tree. Debian's libsimbody3.7 is a checked build (no NDEBUG), 1.4-1.9x slower.
-# Idempotent: when the stamp file exists the build is found again and nothing is done.
+# Idempotent: when the stamp file names this recipe's version the build is found again and nothing
+# is done; a build made by an older recipe is rebuilt.
+#
+# The libraries carry no RUNPATH of their own: mtac's executables name the Release prefix and the
+# reference BLAS / LAPACK directories in their DT_RPATH, which the dynamic linker then applies to
+# every library they load, before LD_LIBRARY_PATH and the machine's alternatives (docs/building.md,
+# "Math libraries"). A RUNPATH here would switch that off for Simbody's own dependencies.
 #
 #   MTAC_SIMBODY_PREFIX  install prefix (default /opt/mtac/simbody-3.7-release)
 #   MTAC_SIMBODY_JOBS    parallel compile jobs (default: nproc)
@@ -13,10 +19,15 @@ set -euo pipefail
 prefix="${MTAC_SIMBODY_PREFIX:-/opt/mtac/simbody-3.7-release}"
 jobs="${MTAC_SIMBODY_JOBS:-$(nproc)}"
 stamp="$prefix/.mtac-simbody-release.stamp"
+recipe="recipe 2"  # bump when the build below changes
 
-if [[ -f "$stamp" ]]; then
+if [[ -f "$stamp" ]] && head -n1 "$stamp" | grep -qx "$recipe"; then
   echo "simbody: Release build found at $prefix"
   exit 0
+fi
+if [[ -f "$stamp" ]]; then
+  echo "simbody: the build at $prefix is from an older recipe; rebuilding"
+  rm -rf "$prefix"
 fi
 
 echo "simbody: no Release build at $prefix; building from Debian's source package"
@@ -65,7 +76,7 @@ cmake -S src -B build -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" \
   -DCMAKE_INSTALL_PREFIX="$prefix" -DCMAKE_INSTALL_LIBDIR=lib \
   -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF -DSIMBODY_VISUALIZER_INSTALL_DIR="$prefix/libexec/simbody" \
-  -DBUILD_STATIC_LIBRARIES=OFF -DINSTALL_DOCS=OFF >build.log 2>&1 ||
+  -DBUILD_STATIC_LIBRARIES=OFF -DINSTALL_DOCS=OFF -DCMAKE_SKIP_INSTALL_RPATH=ON >build.log 2>&1 ||
   { tail -30 build.log >&2; echo "simbody: configure failed" >&2; exit 1; }
 cmake --build build -j "$jobs" >>build.log 2>&1 ||
   { tail -30 build.log >&2; echo "simbody: build failed" >&2; exit 1; }
@@ -74,5 +85,8 @@ cmake --install build >>build.log 2>&1 ||
 
 [[ -n $(find "$prefix" -name 'SimbodyConfig.cmake' -print -quit) ]] ||
   { echo "simbody: installed tree at $prefix has no SimbodyConfig.cmake" >&2; exit 1; }
-date -u +"built %Y-%m-%dT%H:%M:%SZ from $(ls "$work"/simbody_*.dsc | xargs -n1 basename)" >"$stamp"
+{
+  echo "$recipe"
+  date -u +"built %Y-%m-%dT%H:%M:%SZ from $(ls "$work"/simbody_*.dsc | xargs -n1 basename)"
+} >"$stamp"
 echo "simbody: Release build installed at $prefix"

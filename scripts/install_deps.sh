@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Installs every Debian package mtac needs that is not yet present. Idempotent and quick when all
 # are installed (one dpkg query, no network). Run as root on Debian bookworm (12) or newer.
+#
+# Simbody is not a Debian package here: scripts/build_simbody.sh builds the Release library that
+# mtac links, and mtac finds it and the reference BLAS / LAPACK (libblas3, liblapack3) by RPATH,
+# whatever the machine's libblas.so.3 alternative is (docs/building.md, "Math libraries").
+# OpenBLAS (libopenblas0-openmp) is installed only so that the test suite can check that claim:
+# installing it switches Debian's alternatives, which mtac must not notice.
 set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev
-  libsimbody-dev
+  libblas3 liblapack3
+  libopenblas0-openmp
   libhdf5-dev hdf5-tools
   libyaml-cpp-dev
   libcli11-dev

@@ -28,3 +28,12 @@ endforeach()
 if(TARGET cli_tests)
   add_dependencies(cli_tests mtac)
 endif()
+
+# The numbers do not depend on the machine's BLAS / LAPACK (docs/building.md, "Math libraries").
+if(TARGET sim_tests)
+  add_test(NAME math/libraries_pinned_against_openblas
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/math_libraries_test.sh
+                   $<TARGET_FILE:mtac> $<TARGET_FILE:sim_tests> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(math/libraries_pinned_against_openblas PROPERTIES SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
+endif()

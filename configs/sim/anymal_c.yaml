@@ -23,3 +23,7 @@ contact:
   delassus_refresh_steps: 4
   delassus_max_rotation_rad: 0.1
   capsule_sample_spacing_m: 0.1
+  # legged_gym's collision mesh: jumps steeper than the slope threshold become vertical walls
+  # (docs/simulation.md, "Terrain surface"); "bilinear" is the ablation.
+  terrain_surface: trimesh
+  trimesh_slope_threshold: 0.75

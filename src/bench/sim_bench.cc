@@ -11,6 +11,8 @@
 #include "core/rng.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
+#include "terrain/generators.h"
+#include "terrain/tile_raster.h"
 
 namespace mtac::bench {
 namespace {
@@ -32,20 +34,30 @@ long ResidentKb() {
   return 0;
 }
 
-terrain::Heightfield MakeTerrain(bool bumpy) {
+// 24 m x 24 m at 0.1 m cells: "flat"; "bumpy" (uniform 0-5 cm per vertex); "stairs" (3 x 3 tiles
+// of the previous work's stair pyramid at difficulty 0.7: 0.176 m steps, 0.30 m treads).
+terrain::Heightfield MakeTerrain(const std::string& kind) {
   terrain::Heightfield f;
-  f.nx = f.ny = 241;  // 24 m x 24 m
+  f.nx = f.ny = 241;
   f.cell_size_m = 0.1;
   f.origin_x_m = f.origin_y_m = -12.0;
   f.height_m.assign(static_cast<size_t>(f.nx) * f.ny, 0.0f);
   Rng rng = MakeRng(2024, "sim_bench_terrain");
-  if (bumpy)
+  if (kind == "bumpy")
     for (float& h : f.height_m) h = static_cast<float>(rng.Uniform(0.0, 0.05));
+  if (kind == "stairs") {
+    terrain::TileRaster tile(80, 80, 0.1, 0.005);
+    terrain::PyramidStairs(tile, 0.31, 0.05 + 0.18 * 0.7, 1.0);
+    for (int ix = 0; ix < f.nx; ++ix)
+      for (int iy = 0; iy < f.ny; ++iy)
+        f.at(ix, iy) = static_cast<float>(tile.at(std::min(ix, 239) % 80, std::min(iy, 239) % 80) *
+                                          tile.vertical_scale_m);
+  }
   return f;
 }
 
 struct TimingResult {
-  std::string terrain;
+  std::string terrain, surface;
   int threads = 1;
   double us_per_physics_step = 0.0;  // per robot, one core
   double us_per_control_step = 0.0;
@@ -81,7 +93,7 @@ void Drive(sim::RobotBatch& batch, int control_steps, uint64_t seed) {
 }
 
 TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
-                  const terrain::Heightfield& field, bool bumpy, int threads,
+                  const terrain::Heightfield& field, const std::string& kind, int threads,
                   const SimBenchOptions& options) {
   sim::RobotBatch batch(model, &field, options.num_robots, threads);
   PlaceRobots(batch, field);
@@ -92,7 +104,8 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   Drive(batch, steps, 2);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   TimingResult r;
-  r.terrain = bumpy ? "bumpy" : "flat";
+  r.terrain = kind;
+  r.surface = model->config.contact.terrain_surface;
   r.threads = batch.num_threads();
   const double robot_control_steps = static_cast<double>(steps) * options.num_robots;
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
@@ -118,7 +131,7 @@ struct AccuracyResult {
 // 2 s drop from 0.6 m onto flat ground and standing at the default pose; samples every 10 ms.
 std::vector<double> Trace(const sim::SimConfig& config, double* max_pen_mm) {
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
-  const terrain::Heightfield field = MakeTerrain(false);
+  const terrain::Heightfield field = MakeTerrain("flat");
   sim::RobotBatch batch(model, &field, 1, 1);
   const int per_sample = static_cast<int>(std::lround(0.01 / config.dt_s));
   std::vector<double> trace, action(model->num_dofs());
@@ -193,21 +206,29 @@ int RunSimBench(const SimBenchOptions& options) {
   sim::SimConfig config;
   config.urdf = options.urdf;
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
+  sim::SimConfig bilinear_config = config;
+  bilinear_config.contact.terrain_surface = "bilinear";
+  auto bilinear = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(bilinear_config));
   std::vector<TimingResult> timings;
-  for (bool bumpy : {false, true}) {
-    const terrain::Heightfield field = MakeTerrain(bumpy);
-    const TimingResult one = Time(model, field, bumpy, 1, options);
-    timings.push_back(one);
-    if (all > 1) {
-      TimingResult many = Time(model, field, bumpy, all, options);
-      many.speedup = many.sim_s_per_wall_s / one.sim_s_per_wall_s;
-      timings.push_back(many);
+  // Each terrain with the default surface (trimesh) and, on bumpy and stairs, the bilinear one
+  // right after it, so that the two compare on the same machine load.
+  for (const std::string kind : {"flat", "bumpy", "stairs"}) {
+    const terrain::Heightfield field = MakeTerrain(kind);
+    for (const auto& m : {model, bilinear}) {
+      if (kind == "flat" && m == bilinear) continue;
+      const TimingResult one = Time(m, field, kind, 1, options);
+      timings.push_back(one);
+      if (all > 1) {
+        TimingResult many = Time(m, field, kind, all, options);
+        many.speedup = many.sim_s_per_wall_s / one.sim_s_per_wall_s;
+        timings.push_back(many);
+      }
     }
   }
   // Peak memory per robot: resident growth over creating and stepping 1024 robots.
   double kb_per_robot = 0.0;
   {
-    const terrain::Heightfield field = MakeTerrain(true);
+    const terrain::Heightfield field = MakeTerrain("bumpy");
     const long before = ResidentKb();
     sim::RobotBatch batch(model, &field, 1024, all);
     PlaceRobots(batch, field);
@@ -222,11 +243,12 @@ int RunSimBench(const SimBenchOptions& options) {
     for (size_t k = 0; k < timings.size(); ++k) {
       const auto& t = timings[k];
       std::printf(
-          "%s{\"terrain\": \"%s\", \"threads\": %d, \"us_per_physics_step\": %.2f, "
+          "%s{\"terrain\": \"%s\", \"surface\": \"%s\", \"threads\": %d, "
+          "\"us_per_physics_step\": %.2f, "
           "\"us_per_control_step\": %.1f, \"sim_s_per_wall_s\": %.1f, \"speedup\": %.2f, "
           "\"diverged\": %d}",
-          k ? ", " : "", t.terrain.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
-          t.sim_s_per_wall_s, t.speedup, t.num_diverged);
+          k ? ", " : "", t.terrain.c_str(), t.surface.c_str(), t.threads, t.us_per_physics_step,
+          t.us_per_control_step, t.sim_s_per_wall_s, t.speedup, t.num_diverged);
     }
     std::printf("], \"kb_per_robot\": %.1f, \"accuracy\": [", kb_per_robot);
     for (size_t k = 0; k < accuracy.size(); ++k)
@@ -242,12 +264,12 @@ int RunSimBench(const SimBenchOptions& options) {
   std::printf(
       "sim bench: ANYmal C, %d robots, dt %.1f ms, decimation %d, %.1f s simulated per run\n",
       options.num_robots, 1e3 * config.dt_s, config.decimation, options.sim_seconds);
-  std::printf("%-7s %7s %16s %19s %14s %8s %9s\n", "terrain", "threads", "us/physics step",
-              "us/20 ms ctrl step", "sim s/wall s", "speedup", "diverged");
+  std::printf("%-7s %-8s %7s %16s %19s %14s %8s %9s\n", "terrain", "surface", "threads",
+              "us/physics step", "us/20 ms ctrl step", "sim s/wall s", "speedup", "diverged");
   for (const auto& t : timings)
-    std::printf("%-7s %7d %16.2f %19.1f %14.1f %8.2f %9d\n", t.terrain.c_str(), t.threads,
-                t.us_per_physics_step, t.us_per_control_step, t.sim_s_per_wall_s, t.speedup,
-                t.num_diverged);
+    std::printf("%-7s %-8s %7d %16.2f %19.1f %14.1f %8.2f %9d\n", t.terrain.c_str(),
+                t.surface.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
+                t.sim_s_per_wall_s, t.speedup, t.num_diverged);
   std::printf("(us per step: per robot on one core = wall time x threads / robot steps)\n");
   std::printf("peak resident memory per robot (1024 robots): %.1f kB\n", kb_per_robot);
   std::printf(

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   mtac::cli::AddPlayCommand(app);
   mtac::cli::AddPlotTrainingCommand(app);
   mtac::cli::AddRobotInfoCommand(app);
+  mtac::cli::AddMathEnvCommand(app);
   mtac::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

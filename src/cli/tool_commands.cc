@@ -5,6 +5,7 @@
 
 #include "bench/nn_bench.h"
 #include "bench/sim_bench.h"
+#include "sim/math_environment.h"
 #include "sim/robot_info.h"
 
 namespace mtac::cli {
@@ -18,6 +19,19 @@ void AddRobotInfoCommand(CLI::App& app) {
   command->callback([urdf] {
     const int status = sim::RunRobotInfo(*urdf, std::cout);
     if (status != 0) std::exit(status);
+  });
+}
+
+void AddMathEnvCommand(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "math-env",
+      "Print the math libraries (BLAS, LAPACK, Simbody) this binary runs with, as artifacts "
+      "record them");
+  command->callback([] {
+    const sim::MathEnvironment& env = sim::CurrentMathEnvironment();
+    for (const sim::MathLibrary& lib : env.libraries)
+      std::cout << lib.role << " " << lib.path << " sha256 " << lib.sha256 << "\n";
+    std::cout << "simbody build " << env.simbody_build << "\n";
   });
 }
 

@@ -43,6 +43,7 @@ std::string FingerprintOf(const ArtifactHeader& header,
   field("config", header.identity_yaml.empty() ? header.config_yaml : header.identity_yaml);
   field("seed", std::to_string(header.seed));
   for (const std::string& f : input_fingerprints) field("input", f);
+  if (!header.math_environment.empty()) field("math_environment", header.math_environment);
   return Sha256Hex(text);
 }
 
@@ -83,6 +84,10 @@ void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header) {
   writer.SetAttribute("/", "input_paths", paths);
   writer.SetAttribute("/", "input_sha256", hashes);
   writer.SetAttribute("/", "input_fingerprints", fingerprints);
+  if (!header.math_environment.empty()) {
+    writer.SetAttribute("/", "math_environment", header.math_environment);
+    writer.SetAttribute("/", "math_libraries", header.math_libraries);
+  }
   const std::string identity = FingerprintOf(header, fingerprints);
   writer.SetAttribute("/", "identity_fingerprint", identity);
   writer.SetAttribute("/", "fingerprint", PublishedFingerprint(identity, header));

@@ -3,13 +3,15 @@
 //   schema (e.g. "mtac.terrain"), schema_version, stage, stage_version, mtac_version, git_commit,
 //   git_dirty (0/1), config_yaml (the fully resolved config), seed, created_utc (ISO 8601),
 //   input_paths and input_sha256 (one entry per input artifact, in the same order),
-//   input_fingerprints, identity_fingerprint, fingerprint, complete (0/1).
+//   input_fingerprints, identity_fingerprint, fingerprint, complete (0/1); the stages that
+//   simulate also math_environment and math_libraries (sim/math_environment.h).
 // stage_version changes when the meaning of a stage's output changes (not with every commit), so
 // an artifact stays valid across unrelated commits.
 //
 // The fingerprint is what makes stage skipping work (core/up_to_date.h): a SHA-256 over the
 // schema and its version, the stage and its version, the part of the config that determines the
-// content (identity_yaml), the seed and the fingerprints of the inputs. It does not depend on when,
+// content (identity_yaml), the seed, the fingerprints of the inputs and, where the stage simulates,
+// the math libraries that can change its numbers (math_environment). It does not depend on when,
 // where or by which commit the artifact was made, so a regenerated input with the same meaning
 // (same config, same stage version) leaves everything downstream up to date.
 
@@ -48,6 +50,10 @@ struct ArtifactHeader {
   // Training iterations done (-1: not a training artifact). Part of the published fingerprint,
   // so a checkpoint, the finished policy and an extended run differ for the stages downstream.
   int64_t progress = -1;
+  // The math libraries' fingerprint text (empty: the stage does not simulate) and, for the record
+  // only, one "role path sha256" line per library.
+  std::string math_environment;
+  std::vector<std::string> math_libraries;
 };
 
 struct Provenance {

@@ -159,7 +159,7 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
       w, g + "/sim/delassus", n, [&](int i) -> const auto& { return batch_.data(i).delassus; });
   PutMatrices(
       w, g + "/sim/minv_jt", n, [&](int i) -> const auto& { return batch_.data(i).minv_jt; });
-  const int np = static_cast<int>(model_->contact_points.size());
+  const int np = model_->num_contact_slots();
   PutRows(w, g + "/sim/was_touching", n, np,
           [&](int i, double* o) { Copy(batch_.data(i).was_touching, o); });
   PutRows(w, g + "/sim/body_contact_force_G", n, 3 * nb, [&](int i, double* o) {
@@ -218,7 +218,7 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
       r, g + "/sim/delassus", n, [&](int i) -> auto& { return batch_.mutable_data(i).delassus; });
   GetMatrices(
       r, g + "/sim/minv_jt", n, [&](int i) -> auto& { return batch_.mutable_data(i).minv_jt; });
-  const int np = static_cast<int>(model_->contact_points.size());
+  const int np = model_->num_contact_slots();
   GetRows(r, g + "/sim/was_touching", n, np,
           [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).was_touching); });
   GetRows(r, g + "/sim/body_contact_force_G", n, 3 * nb, [&](int i, const double* v) {

@@ -76,39 +76,41 @@ void StationJacobian(const RobotModel& model, const StepScratch& s, int b, const
     J.col(RobotModel::kUBase + j) = s.joint_axis_G[j].cross(p_G - s.joint_origin_G[j]);
 }
 
-// 3a. Finds touching points, deepest first, and fills their geometry into the problem.
-int FindTouchingPoints(const RobotModel& model, const terrain::Heightfield& field, StepScratch& s,
+// 3a. Finds the touches of all contact spheres (slots point * kMaxContactsPerSphere + k), deepest
+// first, and fills their geometry into the problem.
+int FindTouchingPoints(const RobotModel& model, const TerrainSurface& surface, StepScratch& s,
                        RobotData& data) {
   std::array<double, kMaxContactPoints> depth{};
+  SphereContacts touch;
   int m = 0;
   for (int c = 0; c < static_cast<int>(model.contact_points.size()); ++c) {
     const ContactPoint& cp = model.contact_points[c];
     const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B;
     if (cp.foot >= 0) data.p_GF_G[cp.foot] = p_G;
-    const terrain::HeightSample h = terrain::SampleHeight(field, p_G.x(), p_G.y());
-    const Vec3 n = Vec3(-h.dz_dx, -h.dz_dy, 1.0).normalized();
-    const double pen = cp.radius_m - (p_G.z() - h.height_m) * n.z();
-    if (!(pen > 0.0)) continue;
-    int slot;  // keep the deepest kMaxContactPoints, sorted by depth
-    if (m < kMaxContactPoints) {
-      slot = m++;
-    } else if (pen > depth[kMaxContactPoints - 1]) {
-      slot = kMaxContactPoints - 1;
-    } else {
-      continue;
+    const int num_touches = surface.Touch(p_G, cp.radius_m, touch);
+    for (int k = 0; k < num_touches; ++k) {
+      const double pen = touch[k].penetration_m;
+      int slot;  // keep the deepest kMaxContactPoints, sorted by depth
+      if (m < kMaxContactPoints) {
+        slot = m++;
+      } else if (pen > depth[kMaxContactPoints - 1]) {
+        slot = kMaxContactPoints - 1;
+      } else {
+        continue;
+      }
+      while (slot > 0 && depth[slot - 1] < pen) {
+        depth[slot] = depth[slot - 1];
+        s.touching[slot] = s.touching[slot - 1];
+        s.problem.normal_G[slot] = s.problem.normal_G[slot - 1];
+        --slot;
+      }
+      depth[slot] = pen;
+      s.touching[slot] = c * kMaxContactsPerSphere + k;
+      s.problem.normal_G[slot] = touch[k].normal_G;
     }
-    while (slot > 0 && depth[slot - 1] < pen) {
-      depth[slot] = depth[slot - 1];
-      s.touching[slot] = s.touching[slot - 1];
-      s.problem.normal_G[slot] = s.problem.normal_G[slot - 1];
-      --slot;
-    }
-    depth[slot] = pen;
-    s.touching[slot] = c;
-    s.problem.normal_G[slot] = n;
   }
   for (int i = 0; i < m; ++i) {
-    const ContactPoint& cp = model.contact_points[s.touching[i]];
+    const ContactPoint& cp = model.contact_points[s.touching[i] / kMaxContactsPerSphere];
     s.problem.penetration_m[i] = depth[i];
     const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B - cp.radius_m * s.problem.normal_G[i];
     s.station_B[i] = s.X_GB[cp.body].inverse() * p_G;
@@ -126,11 +128,11 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
     if (n < kMaxContactPoints) data.cached_points[n++] = point;
   };
   for (int i = 0; i < m; ++i) add(s.touching[i]);
-  for (int f : model.feet_point) add(f);
+  for (int f : model.feet_point) add(f * kMaxContactsPerSphere);
   data.num_cached_points = n;
   s.J.resize(3 * n, model.nu);
   for (int i = 0; i < n; ++i) {
-    const ContactPoint& cp = model.contact_points[data.cached_points[i]];
+    const ContactPoint& cp = model.contact_points[data.cached_points[i] / kMaxContactsPerSphere];
     const Vec3 p_G = i < m ? Vec3(s.X_GB[cp.body] * s.station_B[i])
                            : Vec3(s.X_GB[cp.body] * cp.p_BC_B - Vec3(0, 0, cp.radius_m));
     StationJacobian(model, s, cp.body, p_G, s.J.middleRows<3>(3 * i));
@@ -148,11 +150,11 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
 }
 
 // 3. Contact forces and the total acceleration s.udot.
-void ApplyContact(const RobotModel& model, const terrain::Heightfield& field, SimbodyInstance& inst,
+void ApplyContact(const RobotModel& model, const TerrainSurface& surface, SimbodyInstance& inst,
                   StepScratch& s, RobotData& data) {
   for (auto& f : data.body_contact_force_G) f.setZero();
   for (auto& f : data.foot_contact_force_G) f.setZero();
-  const int m = FindTouchingPoints(model, field, s, data);
+  const int m = FindTouchingPoints(model, surface, s, data);
   data.num_touching_points = m;
   s.udot = s.udot_free;
   if (m == 0) {
@@ -192,7 +194,7 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field, Si
   }
   s.J.resize(3 * m, model.nu);
   for (int i = 0; i < m; ++i) {
-    const int b = model.contact_points[s.touching[i]].body;
+    const int b = model.contact_points[s.touching[i] / kMaxContactsPerSphere].body;
     StationJacobian(model, s, b, s.X_GB[b] * s.station_B[i], s.J.middleRows<3>(3 * i));
   }
   const double dt = model.config.dt_s;
@@ -219,7 +221,7 @@ void ApplyContact(const RobotModel& model, const terrain::Heightfield& field, Si
   }
   std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
   for (int i = 0; i < m; ++i) {
-    const ContactPoint& cp = model.contact_points[s.touching[i]];
+    const ContactPoint& cp = model.contact_points[s.touching[i] / kMaxContactsPerSphere];
     data.was_touching[s.touching[i]] = 1;
     const Vec3 f = s.F.segment<3>(3 * i);
     if (cp.foot >= 0)
@@ -250,11 +252,11 @@ StepScratch MakeStepScratch(const RobotModel& model) {
   return s;
 }
 
-void StepRobot(const RobotModel& model, const terrain::Heightfield& field, SimbodyInstance& inst,
+void StepRobot(const RobotModel& model, const TerrainSurface& surface, SimbodyInstance& inst,
                StepScratch& s, RobotData& data) {
   LoadKinematics(model, inst, s, data);
   CalcFreeAcceleration(model, inst, s, data);
-  ApplyContact(model, field, inst, s, data);
+  ApplyContact(model, surface, inst, s, data);
   ++data.delassus_age;
   // 4. Semi-implicit Euler.
   const double dt = model.config.dt_s;

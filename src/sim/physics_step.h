@@ -3,7 +3,8 @@
 //  1. load q, u into the worker's State and realise Position and Velocity;
 //  2. PD torques (every step), gravity, udot_free = M^-1 (f - bias) via Simbody's residual
 //     operator and O(n) M^-1;
-//  3. touching contact points: station Jacobian J from the body poses, the Delassus operator
+//  3. touching contact points (each sphere's touches of the terrain surface, terrain_surface.h):
+//     station Jacobian J from the body poses, the Delassus operator
 //     A = J M^-1 J^T and M^-1 J^T (cached, refreshed every contact.delassus_refresh_steps steps and
 //     at each new contact), the coupled implicit solve (implicit_contact.h), and
 //     udot = udot_free + (M^-1 J^T) F;
@@ -16,7 +17,7 @@
 #include "sim/implicit_contact.h"
 #include "sim/robot_data.h"
 #include "sim/simbody_instance.h"
-#include "terrain/heightfield.h"
+#include "sim/terrain_surface.h"
 
 namespace mtac::sim {
 
@@ -31,7 +32,7 @@ struct StepScratch {
       J;  // (3m x nu)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxContactRows> MinvJT;
   Eigen::VectorXd u_free;                           // (nu)
-  std::array<int, kMaxContactPoints> touching{};    // contact point indices
+  std::array<int, kMaxContactPoints> touching{};    // contact slots (robot_model.h)
   std::array<Vec3, kMaxContactPoints> station_B{};  // contact points on bodies
   ContactProblem problem;
   ContactVector F;
@@ -39,8 +40,8 @@ struct StepScratch {
 
 StepScratch MakeStepScratch(const RobotModel& model);
 
-// Advances `data` by model.config.dt_s on `field` using `inst` (whose added mass must match).
-void StepRobot(const RobotModel& model, const terrain::Heightfield& field, SimbodyInstance& inst,
+// Advances `data` by model.config.dt_s on `surface` using `inst` (whose added mass must match).
+void StepRobot(const RobotModel& model, const TerrainSurface& surface, SimbodyInstance& inst,
                StepScratch& scratch, RobotData& data);
 
 }  // namespace mtac::sim

@@ -16,13 +16,13 @@ struct RobotBatch::Worker {
 
 RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
                        int num_robots, int num_threads)
-    : model_(std::move(model)),
-      field_(field),
-      pool_(std::max(1, std::min(num_threads, std::max(1, num_robots)))) {
+    : model_(std::move(model)), pool_(std::max(1, std::min(num_threads, std::max(1, num_robots)))) {
   ThrowUnless(num_robots > 0,
               "sim batch: expected a positive number of robots, got " + std::to_string(num_robots));
-  ThrowUnless(field_ != nullptr && field_->nx > 0 && field_->ny > 0,
-              "sim batch: expected a non-empty terrain heightfield");
+  ThrowUnless(field != nullptr && field->nx > 1 && field->ny > 1,
+              "sim batch: expected a terrain heightfield of at least 2 x 2 vertices");
+  surface_ = std::make_unique<const TerrainSurface>(*field, model_->config.contact,
+                                                    MaxContactRadius(*model_));
   data_.reserve(num_robots);
   for (int i = 0; i < num_robots; ++i) data_.push_back(MakeRobotData(*model_));
   const int threads = pool_.num_threads();
@@ -58,7 +58,7 @@ void RobotBatch::StepPhysics(int num_steps) {
     for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
       SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
       for (int k = 0; k < num_steps; ++k)
-        StepRobot(*model_, *field_, inst, worker.scratch, data_[i]);
+        StepRobot(*model_, *surface_, inst, worker.scratch, data_[i]);
     }
   };
   pool_.ParallelFor(pool_.num_threads(), job);

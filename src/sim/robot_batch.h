@@ -1,11 +1,11 @@
 #pragma once
-// A batch of N robots of one model on one terrain heightfield, stepped in parallel. Robots are
+// A batch of N robots of one model on one terrain, stepped in parallel. Robots are
 // split into contiguous chunks, one per thread; each thread owns its own Simbody Systems (one per
 // added-base-mass value in use) and scratch, so a robot's trajectory is bit-identical for any
 // thread count. Step() allocates nothing.
 //
 //   auto model = std::make_shared<const RobotModel>(LoadRobotModel(config));
-//   RobotBatch batch(model, &heightfield, 1024, 2);
+//   RobotBatch batch(model, &heightfield, 1024, 2);  // builds the contact surface once
 //   batch.SetInitialState(i, state);        // or leave the default standing drop from 0.6 m
 //   batch.SetAction(i, action);            // num_dofs values in DOF order
 //   batch.Step();                          // one control step = decimation physics steps
@@ -14,18 +14,20 @@
 #include <memory>
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "sim/robot_data.h"
 #include "sim/robot_model.h"
-#include "core/thread_pool.h"
 #include "terrain/heightfield.h"
 
 namespace mtac::sim {
 
 struct SimbodyInstance;
+class TerrainSurface;
 
 class RobotBatch {
  public:
-  // `field` must outlive the batch (or be replaced with SetTerrain).
+  // `field` must outlive the batch. Its contact surface (model config contact.terrain_surface,
+  // terrain_surface.h) is built here once and shared by all threads.
   RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
              int num_robots, int num_threads);
   ~RobotBatch();
@@ -37,7 +39,7 @@ class RobotBatch {
   // Writable data, for restoring a saved state exactly (env checkpoints); set the added base mass
   // with SetAddedBaseMass first, since it selects the Simbody instance.
   RobotData& mutable_data(int robot) { return data_[robot]; }
-  void SetTerrain(const terrain::Heightfield* field) { field_ = field; }
+  const TerrainSurface& surface() const { return *surface_; }
 
   // PD targets from an action (num_dofs values, DOF order), held until the next call.
   void SetAction(int robot, const double* action);
@@ -65,7 +67,7 @@ class RobotBatch {
   SimbodyInstance& InstanceFor(Worker& worker, double added_mass_kg);
 
   std::shared_ptr<const RobotModel> model_;
-  const terrain::Heightfield* field_;
+  std::unique_ptr<const TerrainSurface> surface_;
   std::vector<RobotData> data_;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<int> chunk_begin_;  // robots [chunk_begin_[w], chunk_begin_[w + 1]) on worker w

@@ -17,7 +17,7 @@ RobotData MakeRobotData(const RobotModel& model) {
   d.body_contact_force_G.assign(model.num_bodies(), Vec3::Zero());
   d.foot_contact_force_G.assign(model.num_feet(), Vec3::Zero());
   d.p_GF_G.assign(model.num_feet(), Vec3::Zero());
-  d.was_touching.assign(model.contact_points.size(), 0);
+  d.was_touching.assign(model.num_contact_slots(), 0);
   SetInitialState(model, InitialState{}, d);
   return d;
 }

@@ -36,10 +36,10 @@ struct RobotData {
   // M^-1 J^T of the cached points (nu x 3 cached), applied with the solved forces.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxContactRows>
       minv_jt;
-  std::array<int, kMaxContactPoints> cached_points{};
+  std::array<int, kMaxContactPoints> cached_points{};  // contact slots (robot_model.h)
   int num_cached_points = 0;
   int delassus_age = 1 << 30;
-  std::vector<char> was_touching;  // (num contact points) touching at the previous step
+  std::vector<char> was_touching;  // (num contact slots) touching at the previous step
 
   // Outputs of the last physics step (world frame G):
   std::vector<Vec3> body_contact_force_G;  // (num_bodies) from non-foot contact points, N

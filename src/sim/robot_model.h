@@ -23,6 +23,11 @@ struct ContactPoint {
   int foot = -1;  // index into RobotModel::feet, -1 when not a foot
 };
 
+// A sphere touches the terrain at up to this many points at once (an inner stair corner: the tread
+// and the riser; a block's inner corner: the tread and two sides). Contact slot
+// `point * kMaxContactsPerSphere + k` is the k-th touch of contact point `point`.
+inline constexpr int kMaxContactsPerSphere = 3;
+
 struct RobotModel {
   RobotDescription description;
   SimConfig config;
@@ -40,6 +45,9 @@ struct RobotModel {
   int num_dofs() const { return num_joints; }
   int num_feet() const { return static_cast<int>(feet_point.size()); }
   int num_bodies() const { return static_cast<int>(description.bodies.size()); }
+  int num_contact_slots() const {
+    return static_cast<int>(contact_points.size()) * kMaxContactsPerSphere;
+  }
   static constexpr int kQBase = 7;
   static constexpr int kUBase = 6;
 };

@@ -17,6 +17,8 @@ void ContactConfig::Visit(V& v) {
   v("delassus_refresh_steps", delassus_refresh_steps, config::Check::Range(1, 1000));
   v("delassus_max_rotation_rad", delassus_max_rotation_rad, config::Check::Positive());
   v("capsule_sample_spacing_m", capsule_sample_spacing_m, config::Check::Positive());
+  v("terrain_surface", terrain_surface, config::Check::OneOf({"trimesh", "bilinear"}));
+  v("trimesh_slope_threshold", trimesh_slope_threshold, config::Check::Positive());
 }
 
 template <class V>

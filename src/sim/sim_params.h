@@ -10,7 +10,8 @@
 
 namespace mtac::sim {
 
-// Compliant contact against the terrain heightfield, solved implicitly (implicit_contact.h).
+// Compliant contact against the terrain (terrain_surface.h), solved implicitly
+// (implicit_contact.h).
 struct ContactConfig {
   double stiffness_N_per_m = 1.5e5;       // normal spring k per contact point
   double damping_Ns_per_m = 1.5e3;        // normal damping c per contact point
@@ -24,6 +25,11 @@ struct ContactConfig {
   // ... and sooner once a joint or the base may have turned this far since (rate x age x dt).
   double delassus_max_rotation_rad = 0.1;
   double capsule_sample_spacing_m = 0.1;  // capsules are sampled as spheres at most this far apart
+  // The surface the spheres touch (terrain_surface.h): "trimesh", the previous work's
+  // slope-corrected triangle mesh with vertical risers, or "bilinear", the bilinear heightfield
+  // under each sphere's centre (the ablation).
+  std::string terrain_surface = "trimesh";
+  double trimesh_slope_threshold = 0.75;  // legged_gym's slope_treshold: steeper jumps become walls
   template <class V>
   void Visit(V& v);  // field list, defined in sim_config.h
 };

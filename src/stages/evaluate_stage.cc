@@ -16,6 +16,7 @@
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
 #include "eval/trial_judge.h"
+#include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "stages/policy_driver.h"
 #include "stages/trial_rollout.h"
@@ -327,13 +328,15 @@ ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& conf
   std::vector<std::filesystem::path> inputs;
   for (const std::string& f : PolicyFilesOf(config)) inputs.push_back(f);
   for (const std::string& f : TerrainFilesOf(config)) inputs.push_back(f);
-  return {kEvaluationSchema,
-          kEvaluationSchemaVersion,
-          "evaluate",
-          kEvaluateStageVersion,
-          config_yaml,
-          config.seed,
-          inputs};
+  ArtifactHeader h{kEvaluationSchema,
+                   kEvaluationSchemaVersion,
+                   "evaluate",
+                   kEvaluateStageVersion,
+                   config_yaml,
+                   config.seed,
+                   inputs};
+  sim::StampMathEnvironment(h);
+  return h;
 }
 
 EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config_yaml,

@@ -11,6 +11,7 @@
 #include "env/reward_schedule.h"
 #include "rl/checkpoint.h"
 #include "rl/on_policy_runner.h"
+#include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "stages/policy_file.h"
 #include "stages/train_expert_continuation.h"
@@ -121,6 +122,7 @@ ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::str
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
   h.progress = iteration;
+  sim::StampMathEnvironment(h);
   return h;
 }
 

@@ -22,6 +22,7 @@
 #include "rl/gae.h"
 #include "rl/gaussian.h"
 #include "rl/ppo.h"
+#include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "stages/expert_set.h"
 #include "stages/high_policy_file.h"
@@ -688,6 +689,7 @@ ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string&
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
   h.progress = iteration;
+  sim::StampMathEnvironment(h);
   return h;
 }
 

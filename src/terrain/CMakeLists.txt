@@ -1,4 +1,5 @@
 add_library(mtac_terrain STATIC
+  collision_mesh.cc
   families.cc
   generators.cc
   heightfield.cc

@@ -13,17 +13,24 @@ terrain::Heightfield Bumpy() {
       61, 61, 0.1, [](double x, double y) { return 0.03 * std::sin(7.0 * x) * std::cos(5.0 * y); });
 }
 
+// A stair pyramid (0.15 m steps, 0.3 m treads) over the bumps: risers are walls of the trimesh.
+terrain::Heightfield Stairs() {
+  return test::MakeField(61, 61, 0.1, [](double x, double y) {
+    const double ring = std::floor(std::max(std::abs(x), std::abs(y)) / 0.3);
+    return 0.15 * (10 - ring) + 0.03 * std::sin(7.0 * x) * std::cos(5.0 * y);
+  });
+}
+
 // Runs 6 robots with per-robot random actions, frictions and masses; returns all q and u.
-std::vector<double> Run(int threads) {
+std::vector<double> Run(int threads, const terrain::Heightfield& field) {
   const auto model = test::AnymalModel();
-  const auto field = Bumpy();
   RobotBatch batch(model, &field, 6, threads);
   for (int i = 0; i < 6; ++i) {
     Rng rng = MakeRng(7, "sim-determinism", i);
     batch.SetFriction(i, rng.Uniform(0.5, 1.25));
     batch.SetAddedBaseMass(i, rng.Uniform(-5, 5));
     InitialState s;
-    s.p_GB_G = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), 0.6);
+    s.p_GB_G = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), terrain::HeightAt(field, 0, 0) + 0.6);
     s.v_GB_G = Vec3(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), 0);
     batch.SetInitialState(i, s);
   }
@@ -45,10 +52,12 @@ std::vector<double> Run(int threads) {
 }
 
 TEST_CASE("1 and 2 threads give bit-identical trajectories", "[sim]") {
-  const std::vector<double> one = Run(1), two = Run(2);
-  REQUIRE(one.size() == two.size());
-  for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
-  for (double v : one) REQUIRE(std::isfinite(v));
+  for (const auto& field : {Bumpy(), Stairs()}) {
+    const std::vector<double> one = Run(1, field), two = Run(2, field);
+    REQUIRE(one.size() == two.size());
+    for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
+    for (double v : one) REQUIRE(std::isfinite(v));
+  }
 }
 
 TEST_CASE("reset restores the exact initial state and replays identically", "[sim]") {
