@@ -1,8 +1,8 @@
 #pragma once
 // The math libraries this process runs with, as far as they can change simulated results
-// (docs/building.md, "Math libraries"): Simbody calls LAPACK (and through it BLAS) on the step
-// path, e.g. to invert the free base's 6 x 6 articulated inertia, and two LAPACK builds round
-// differently, so trajectories diverge after a few seconds. mtac's executables pin the reference
+// (docs/building.md, "Math libraries"): Simbody calls LAPACK's LU inverse (dgetrf, dgetri; SimTK
+// inverts matrices larger than 3 x 3 that way) while stepping, and two LAPACK builds round
+// differently, so trajectories diverge within a second. mtac's executables pin the reference
 // BLAS / LAPACK and the Release Simbody by DT_RPATH; this records what was actually loaded.
 //
 // Artifacts of the stages that simulate record `fingerprint_text` (it is part of their

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <thread>
 
 #include "core/hdf5_file.h"
@@ -105,6 +106,44 @@ TEST_CASE("Writer in update mode changes a copy and renames it back on Commit") 
   const h5::Reader r(path);
   CHECK(r.GetIntAttribute("/", "seed") == 99);
   CHECK(r.ReadScalar<double>("/x") == 1.0);  // everything else kept
+}
+
+}  // namespace
+}  // namespace mtac
+
+namespace mtac {
+namespace {
+
+TEST_CASE("a file made under other math libraries is stale and the reason says so") {
+  testing::TempDir dir("fingerprint_math");
+  auto made = Header();
+  made.math_environment = "lapack liblapack.so.3.11.0 in /usr/lib/x86_64-linux-gnu/lapack\n";
+  made.math_libraries = {"lapack /usr/lib/x86_64-linux-gnu/lapack/liblapack.so.3.11.0 abc"};
+  WriteArtifact(dir / "a.h5", made);
+  CHECK(CheckFreshness(dir / "a.h5", made).freshness == Freshness::kUpToDate);
+  // The hashes are a record only: another build of the same library file name counts as equal.
+  auto rebuilt = made;
+  rebuilt.math_libraries = {"lapack /usr/lib/x86_64-linux-gnu/lapack/liblapack.so.3.11.0 def"};
+  CHECK(CheckFreshness(dir / "a.h5", rebuilt).freshness == Freshness::kUpToDate);
+  auto now = made;
+  now.math_environment = "lapack liblapack.so.3 in /usr/lib/x86_64-linux-gnu/openblas-openmp\n";
+  const FreshnessCheck other = CheckFreshness(dir / "a.h5", now);
+  CHECK(other.freshness == Freshness::kStale);
+  CHECK(other.reason ==
+        "it was made under other math libraries (lapack liblapack.so.3.11.0 in "
+        "/usr/lib/x86_64-linux-gnu/lapack; now lapack liblapack.so.3 in "
+        "/usr/lib/x86_64-linux-gnu/openblas-openmp)");
+  // A file from before the record.
+  WriteArtifact(dir / "old.h5", Header());
+  const FreshnessCheck old = CheckFreshness(dir / "old.h5", made);
+  CHECK(old.freshness == Freshness::kStale);
+  CHECK(old.reason == "it was made before mtac recorded its math libraries");
+  // An independent reader sees both attributes.
+  REQUIRE(std::system(("h5dump -A " + (dir / "a.h5").string() + " > " + (dir / "dump").string())
+                          .c_str()) == 0);
+  const std::string dump = testing::ReadText(dir / "dump");
+  CHECK(dump.find("ATTRIBUTE \"math_environment\"") != std::string::npos);
+  CHECK(dump.find("liblapack.so.3.11.0 abc") != std::string::npos);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "core/thread_pool.h"
 #include "sim/implicit_contact.h"
+#include "sim/terrain_surface.h"
 #include "sim_test_util.h"
 
 namespace {
@@ -48,6 +49,27 @@ TEST_CASE("the contact solve and the thread pool allocate nothing", "[sim]") {
   CHECK(g_allocations.load() - before == 0);
   CHECK(calls.load() == 22);
   CHECK(F(2) > 0.0);  // the first point pushes
+}
+
+TEST_CASE("sphere queries of the trimesh surface allocate nothing", "[sim]") {
+  // A stair pyramid with bumps: walls, edges, corners and centres under the surface.
+  const auto field = test::MakeField(61, 61, 0.1, [](double x, double y) {
+    return 0.15 * std::floor(std::max(std::abs(x), std::abs(y)) / 0.3) +
+           0.03 * std::sin(7.0 * x) * std::cos(5.0 * y);
+  });
+  const TerrainSurface surface(field, ContactConfig{}, 0.1);
+  SphereContacts out;
+  int touches = 0;
+  const long before = g_allocations.load();
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) {
+      const Vec3 c(-2.0 + 0.02 * i, -2.0 + 0.013 * j, 0.0);
+      const double h = terrain::HeightAt(field, c.x(), c.y());
+      for (double dz : {-0.02, 0.01, 0.05})
+        touches += surface.Touch(Vec3(c.x(), c.y(), h + dz), 0.03, out);
+    }
+  CHECK(g_allocations.load() - before == 0);
+  CHECK(touches > 40000);
 }
 
 // Simbody's operators allocate internal temporaries (measured: realize none, the residual-force

@@ -30,43 +30,44 @@ ContactConfig Surface(const std::string& kind) {
 
 constexpr double kTread = 0.15f;  // the float height as stored
 
-TEST_CASE("terrain surface: a sphere against a riser gets a horizontal normal", "[sim]") {
-  const auto field = Step();
-  const TerrainSurface surface(field, Surface("trimesh"), 0.1);
+// The step field and its trimesh surface, shared by the geometry cases.
+struct StepSurface {
+  terrain::Heightfield field = Step();
+  TerrainSurface surface{field, Surface("trimesh"), 0.1};
   SphereContacts out;
+};
+
+// A touch with normal n and penetration pen_m, both within tol.
+void CheckTouch(const SurfaceContact& touch, const Vec3& n, double pen_m, double tol = 1e-9) {
+  CHECK((touch.normal_G - n).norm() < tol);
+  CHECK(touch.penetration_m == Approx(pen_m).margin(tol));
+}
+
+TEST_CASE_METHOD(StepSurface, "terrain surface: a sphere against a riser gets a horizontal normal",
+                 "[sim]") {
   // From the lower tread, 2 cm from the wall, 8 cm above the ground: only the riser is near.
   REQUIRE(surface.Touch(Vec3(0.98, 1.05, 0.08), 0.03, out) == 1);
-  CHECK(out[0].normal_G.x() == Approx(-1.0).margin(1e-9));
-  CHECK(out[0].normal_G.y() == Approx(0.0).margin(1e-9));
-  CHECK(out[0].normal_G.z() == Approx(0.0).margin(1e-9));
-  CHECK(out[0].penetration_m == Approx(0.01).margin(1e-9));
+  CheckTouch(out[0], Vec3(-1, 0, 0), 0.01);
   // The bilinear surface is a 0.1 m ramp there: the centre is under it, pushed up.
   const TerrainSurface bilinear(field, Surface("bilinear"), 0.1);
   REQUIRE(bilinear.Touch(Vec3(0.98, 1.05, 0.08), 0.03, out) == 1);
   CHECK(out[0].normal_G.z() > 0.5);
 }
 
-TEST_CASE("terrain surface: over the edge the normal points from the edge to the centre", "[sim]") {
-  const auto field = Step();
-  const TerrainSurface surface(field, Surface("trimesh"), 0.1);
-  SphereContacts out;
+TEST_CASE_METHOD(StepSurface,
+                 "terrain surface: over the edge the normal points from the edge to the centre",
+                 "[sim]") {
   REQUIRE(surface.Touch(Vec3(0.99, 1.05, kTread + 0.01), 0.03, out) == 1);
-  CHECK(out[0].normal_G.x() == Approx(-std::sqrt(0.5)).margin(1e-6));
-  CHECK(out[0].normal_G.y() == Approx(0.0).margin(1e-9));
-  CHECK(out[0].normal_G.z() == Approx(std::sqrt(0.5)).margin(1e-6));
-  CHECK(out[0].penetration_m == Approx(0.03 - 0.01 * std::sqrt(2.0)).margin(1e-7));
+  CheckTouch(out[0], Vec3(-1, 0, 1).normalized(), 0.03 - 0.01 * std::sqrt(2.0), 1e-6);
 }
 
-TEST_CASE("terrain surface: treads are flat up to the wall (no ramp)", "[sim]") {
-  const auto field = Step();
-  const TerrainSurface surface(field, Surface("trimesh"), 0.1);
-  SphereContacts out;
+TEST_CASE_METHOD(StepSurface, "terrain surface: treads are flat up to the wall (no ramp)",
+                 "[sim]") {
   // 5 cm before the riser on the lower tread (the middle of the bilinear ramp) and 2 cm behind
   // the edge on the upper tread: supported at tread height with a vertical normal.
   for (const auto& [x, ground] : {std::pair{0.95, 0.0}, std::pair{1.02, kTread}}) {
     REQUIRE(surface.Touch(Vec3(x, 1.05, ground + 0.025), 0.03, out) == 1);
-    CHECK(out[0].normal_G.z() == Approx(1.0).margin(1e-12));
-    CHECK(out[0].penetration_m == Approx(0.005).margin(1e-9));
+    CheckTouch(out[0], Vec3::UnitZ(), 0.005);
   }
   // Bilinear at x = 0.95: halfway up the ramp, 7.5 cm higher.
   const TerrainSurface bilinear(field, Surface("bilinear"), 0.1);
@@ -74,11 +75,9 @@ TEST_CASE("terrain surface: treads are flat up to the wall (no ramp)", "[sim]") 
   CHECK(out[0].penetration_m > 0.05);
 }
 
-TEST_CASE("terrain surface: a sphere in the inner corner touches the tread and the riser",
-          "[sim]") {
-  const auto field = Step();
-  const TerrainSurface surface(field, Surface("trimesh"), 0.1);
-  SphereContacts out;
+TEST_CASE_METHOD(StepSurface,
+                 "terrain surface: a sphere in the inner corner touches the tread and the riser",
+                 "[sim]") {
   REQUIRE(surface.Touch(Vec3(0.98, 1.05, 0.02), 0.03, out) == 2);
   bool tread = false, riser = false;
   for (int k = 0; k < 2; ++k) {
@@ -90,23 +89,19 @@ TEST_CASE("terrain surface: a sphere in the inner corner touches the tread and t
   CHECK(riser);
 }
 
-TEST_CASE("terrain surface: a centre under the surface is pushed out, not through", "[sim]") {
-  const auto field = Step();
-  const TerrainSurface surface(field, Surface("trimesh"), 0.1);
-  SphereContacts out;
+TEST_CASE_METHOD(StepSurface,
+                 "terrain surface: a centre under the surface is pushed out, not through",
+                 "[sim]") {
   // 1 cm inside the riser, 10 cm below the upper tread: back out to the lower side (-x), with the
   // penetration radius + distance.
   REQUIRE(surface.Touch(Vec3(1.01, 1.05, 0.05), 0.03, out) == 1);
-  CHECK(out[0].normal_G.x() == Approx(-1.0).margin(1e-9));
-  CHECK(out[0].penetration_m == Approx(0.04).margin(1e-9));
+  CheckTouch(out[0], Vec3(-1, 0, 0), 0.04);
   // 1 cm under the upper tread, 5 cm from the riser: up.
   REQUIRE(surface.Touch(Vec3(1.05, 1.05, kTread - 0.01), 0.03, out) == 1);
-  CHECK(out[0].normal_G.z() == Approx(1.0).margin(1e-9));
-  CHECK(out[0].penetration_m == Approx(0.04).margin(1e-9));
+  CheckTouch(out[0], Vec3::UnitZ(), 0.04);
   // Deeper than the radius, far from any wall: straight up, radius + depth.
   REQUIRE(surface.Touch(Vec3(1.5, 1.05, kTread - 0.10), 0.03, out) == 1);
-  CHECK(out[0].normal_G.z() == Approx(1.0).margin(1e-12));
-  CHECK(out[0].penetration_m == Approx(0.13).margin(1e-9));
+  CheckTouch(out[0], Vec3::UnitZ(), 0.13);
   // Far above: nothing.
   CHECK(surface.Touch(Vec3(1.5, 1.05, 0.5), 0.03, out) == 0);
 }
