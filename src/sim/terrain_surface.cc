@@ -176,6 +176,12 @@ int TerrainSurface::TouchMesh(const Vec3& c_G, double r, SphereContacts& out) co
     out[found] = {n, r - q.distance_m};
     taken[found++] = t;
   }
+  // Most upward normal first (tread before riser): a sphere's k-th touch keeps its meaning from
+  // step to step when two depths swap, so the contact operator cached for it (physics_step.cc)
+  // stays the one of the same face.
+  for (int k = 1; k < found; ++k)
+    for (int j = k; j > 0 && out[j].normal_G.z() > out[j - 1].normal_G.z(); --j)
+      std::swap(out[j], out[j - 1]);
   return found;
 }
 

@@ -40,8 +40,8 @@ class TerrainSurface {
   TerrainSurface(const terrain::Heightfield& field, const ContactConfig& contact,
                  double max_radius_m);
 
-  // Touches of the sphere (centre c_G, radius) with the surface, deepest first; returns how many
-  // (0 to kMaxContactsPerSphere) were written to `out`.
+  // Touches of the sphere (centre c_G, radius) with the surface, the most upward normal first;
+  // returns how many (0 to kMaxContactsPerSphere) were written to `out`.
   int Touch(const Vec3& c_G, double radius_m, SphereContacts& out) const;
 
   bool is_trimesh() const { return trimesh_; }
