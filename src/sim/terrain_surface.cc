@@ -96,20 +96,19 @@ int TerrainSurface::TouchMesh(const Vec3& c_G, double r, SphereContacts& out) co
       mesh_.Vertex(i + 1, j, p[1]);
       mesh_.Vertex(i, j + 1, p[2]);
       mesh_.Vertex(i + 1, j + 1, p[3]);
-      double x_lo = p[0][0], x_hi = p[0][0], y_lo = p[0][1], y_hi = p[0][1], z_hi = p[0][2];
+      double x_lo = p[0][0], x_hi = p[0][0], y_lo = p[0][1], y_hi = p[0][1];
       for (int k = 1; k < 4; ++k) {
         x_lo = std::min(x_lo, p[k][0]), x_hi = std::max(x_hi, p[k][0]);
         y_lo = std::min(y_lo, p[k][1]), y_hi = std::max(y_hi, p[k][1]);
-        z_hi = std::max(z_hi, p[k][2]);
       }
       const double dx = std::max({x_lo - c_G.x(), 0.0, c_G.x() - x_hi});
       const double dy = std::max({y_lo - c_G.y(), 0.0, c_G.y() - y_hi});
-      if (dx * dx + dy * dy > r2 || z_hi < c_G.z() - r) continue;  // out of reach, or below it
+      if (dx * dx + dy * dy > r2) continue;  // out of reach sideways
       const Vec3 v00(p[0][0], p[0][1], p[0][2]), v10(p[1][0], p[1][1], p[1][2]);
       const Vec3 v01(p[2][0], p[2][1], p[2][2]), v11(p[3][0], p[3][1], p[3][2]);
       const Vec3* tri[2][3] = {{&v00, &v11, &v01}, {&v00, &v10, &v11}};
       // The mesh height over the centre matters only where a cell rises above it.
-      const bool may_cover = z_hi > c_G.z() && x_lo <= c_G.x() && c_G.x() <= x_hi &&
+      const bool may_cover = z_cell > c_G.z() && x_lo <= c_G.x() && c_G.x() <= x_hi &&
                              y_lo <= c_G.y() && c_G.y() <= y_hi;
       for (const auto& t : tri) {
         const Vec3 &a = *t[0], &b = *t[1], &c = *t[2];
@@ -168,8 +167,8 @@ int TerrainSurface::TouchMesh(const Vec3& c_G, double r, SphereContacts& out) co
     } else {
       n = q.face_normal.squaredNorm() > 0.5 ? q.face_normal : Vec3::UnitZ();
     }
-    // A touch whose normal is within kPatchAngle of a deeper one's belongs to its patch (a
-    // gently folded surface: one contact, as PhysX reduces a patch).
+    // A touch whose normal is within 30 degrees (kPatchCos) of a deeper one's belongs to its
+    // patch (a gently folded surface: one contact, as PhysX reduces a patch).
     bool own_patch = true;
     for (int k = 0; k < found && own_patch; ++k) own_patch = out[k].normal_G.dot(n) < kPatchCos;
     if (!own_patch) continue;
