@@ -78,6 +78,10 @@ struct TrialConfig {
   // far ahead of the base (pure pursuit); 0 holds the heading +x.
   double lookahead_m = 0.0;
   int rollout_stride_steps = 2;  // one rollout sample every this many control steps
+  // The terrain surface the trials run on (sim/terrain_surface.h): "policy", the one each policy
+  // was trained on (its own contact.terrain_surface), or "trimesh" / "bilinear" for all of them
+  // (the cross-evaluation of docs/simulation.md, "Terrain surface").
+  std::string terrain_surface = "policy";
   template <class V>
   void Visit(V& v) {
     v("time_budget_factor", time_budget_factor, Check::Positive());
@@ -86,6 +90,7 @@ struct TrialConfig {
     v("heading_gain", heading_gain, Check::NonNegative());
     v("lookahead_m", lookahead_m, Check::NonNegative());
     v("rollout_stride_steps", rollout_stride_steps, Check::Positive());
+    v("terrain_surface", terrain_surface, Check::OneOf({"policy", "trimesh", "bilinear"}));
   }
 };
 

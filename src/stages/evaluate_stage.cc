@@ -147,7 +147,10 @@ void RunGroup(const SweepConfig& config, const std::vector<TrialSpec>& specs,
   std::unique_ptr<PolicyDriver> driver = LoadPolicyDriver(first.policy_file, n);
   if (expert_names.empty()) expert_names = driver->expert_names();
   const TrainExpertConfig& low = driver->low_level_config();
-  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(low.sim));
+  sim::SimConfig sim_config = low.sim;
+  if (config.trial.terrain_surface != "policy")
+    sim_config.contact.terrain_surface = config.trial.terrain_surface;
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(sim_config));
 
   // Time limits.
   const double dt_s = low.sim.dt_s * low.sim.decimation;
