@@ -139,8 +139,9 @@ TEST_CASE("a file made under other math libraries is stale and the reason says s
   CHECK(old.freshness == Freshness::kStale);
   CHECK(old.reason == "it was made before mtac recorded its math libraries");
   // An independent reader sees both attributes.
-  REQUIRE(std::system(("h5dump -A " + (dir / "a.h5").string() + " > " + (dir / "dump").string())
-                          .c_str()) == 0);
+  REQUIRE(std::system(
+              ("h5dump -A " + (dir / "a.h5").string() + " > " + (dir / "dump").string()).c_str()) ==
+          0);
   const std::string dump = testing::ReadText(dir / "dump");
   CHECK(dump.find("ATTRIBUTE \"math_environment\"") != std::string::npos);
   CHECK(dump.find("liblapack.so.3.11.0 abc") != std::string::npos);
