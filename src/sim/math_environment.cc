@@ -40,7 +40,7 @@ std::string SimbodyBuild(const std::vector<MathLibrary>& libraries) {
     const auto stamp =
         std::filesystem::path(lib.path).parent_path().parent_path() / ".mtac-simbody-release.stamp";
     std::ifstream in(stamp);
-    if (!in) return "not mtac's Release build (no " + stamp.string() + ")";
+    if (!in) return "not mtac's Release build (no stamp next to its lib/)";
     std::string recipe, built;
     std::getline(in, recipe);
     std::getline(in, built);

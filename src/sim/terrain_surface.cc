@@ -22,11 +22,19 @@ constexpr double kSamePoint_m = 1e-9;
 // Touches of one sphere whose normals are closer than this angle (30 degrees) are one contact.
 constexpr double kPatchCos = 0.8660254037844387;
 
-// Unit normal of triangle (a, b, c) by its winding; zero when degenerate.
+// Unit normal of triangle (a, b, c) by its winding; zero when degenerate (the same relative test
+// as ClosestPointOnTriangle's, which treats such a triangle as its edges).
 Vec3 FaceNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  const double len = n.norm();
-  return len > 1e-300 ? Vec3(n / len) : Vec3::Zero();
+  const Vec3 ab = b - a, ac = c - a, n = ab.cross(ac);
+  if (!(n.squaredNorm() > 1e-24 * ab.squaredNorm() * ac.squaredNorm())) return Vec3::Zero();
+  return n.normalized();
+}
+
+// A usable unit normal for a touch at distance d from the centre: from the surface point to the
+// centre (`away`), else the face normal, else up.
+Vec3 TouchNormal(const Vec3& away, double d, const Vec3& face_normal) {
+  if (d > 1e-12) return away / d;
+  return face_normal.squaredNorm() > 0.5 ? face_normal : Vec3::UnitZ();
 }
 
 // Height of the plane of (a, b, c) at (x, y) when (x, y) lies in the triangle's projection onto
@@ -137,8 +145,7 @@ int TerrainSurface::TouchMesh(const Vec3& c_G, double r, SphereContacts& out) co
       return 1;
     }
     const Candidate& q = cand[0];
-    const Vec3 n = q.distance_m > 1e-12 ? Vec3((q.point - c_G) / q.distance_m) : q.face_normal;
-    out[0] = {n, r + q.distance_m};
+    out[0] = {TouchNormal(q.point - c_G, q.distance_m, q.face_normal), r + q.distance_m};
     return 1;
   }
   // Above the surface: one touch per local minimum of the distance. A triangle's closest point is
@@ -162,10 +169,8 @@ int TerrainSurface::TouchMesh(const Vec3& c_G, double r, SphereContacts& out) co
     Vec3 n;
     if (q.feature == TriangleFeature::kFace && q.face_normal.squaredNorm() > 0.5) {
       n = q.face_normal.dot(c_G - q.point) >= 0.0 ? q.face_normal : Vec3(-q.face_normal);
-    } else if (q.distance_m > 1e-12) {
-      n = (c_G - q.point) / q.distance_m;
     } else {
-      n = q.face_normal.squaredNorm() > 0.5 ? q.face_normal : Vec3::UnitZ();
+      n = TouchNormal(c_G - q.point, q.distance_m, q.face_normal);
     }
     // A touch whose normal is within 30 degrees (kPatchCos) of a deeper one's belongs to its
     // patch (a gently folded surface: one contact, as PhysX reduces a patch).
