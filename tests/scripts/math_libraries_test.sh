@@ -24,7 +24,9 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 # 1. The switch is real: without mtac's DT_RPATH, Simbody's own library would load OpenBLAS.
 simtk=$(ldd "$mtac" | awk '/libSimTKcommon/ {print $3}')
 [[ -n $simtk ]] || fail "ldd $mtac shows no libSimTKcommon"
-LD_LIBRARY_PATH=$openblas ldd "$simtk" | grep -q "liblapack.so.3 => $openblas/" ||
+# (Outputs go through variables: `cmd | grep -q` fails under pipefail when grep exits first.)
+switched=$(LD_LIBRARY_PATH=$openblas ldd "$simtk")
+grep -q "liblapack.so.3 => $openblas/" <<<"$switched" ||
   fail "LD_LIBRARY_PATH=$openblas does not switch $simtk's LAPACK; the test proves nothing here"
 
 # 2. mtac loads the reference libraries and the Release Simbody whatever LD_LIBRARY_PATH says.
@@ -34,8 +36,9 @@ for path in "$openblas" "$reference"; do
   grep -q "^blas /usr/lib/$arch/blas/" "$work/env.txt" || fail "LD_LIBRARY_PATH=$path: $(cat "$work/env.txt")"
   ! grep -q "^openblas" "$work/env.txt" || fail "LD_LIBRARY_PATH=$path loaded OpenBLAS: $(cat "$work/env.txt")"
 done
-if ldd "$mtac" | grep libSimTK | grep -qv " => /opt/mtac/"; then
-  fail "libSimTK* not all from the Release build: $(ldd "$mtac" | grep libSimTK)"
+simtk_libs=$(ldd "$mtac" | grep libSimTK)
+if grep -qv " => /opt/mtac/" <<<"$simtk_libs"; then
+  fail "libSimTK* not all from the Release build: $simtk_libs"
 fi
 
 # 3. A trajectory whose hash OpenBLAS changes (bilinear_golden_test.cc) keeps the reference hash.
@@ -49,9 +52,14 @@ for name in openblas reference; do
     --terrain plane --command 1.0 0.0 0.3 --duration 6 --episodes 2 --seed 3 --threads 1 \
     --out "$work/$name.h5" >"$work/$name.log" 2>&1) || { cat "$work/$name.log"; fail "play ($name)"; }
 done
-# Every dataset, compared by an independent reader; the files differ only in their attributes.
-h5diff "$work/openblas.h5" "$work/reference.h5" >"$work/diff.txt" 2>&1 ||
-  { head -20 "$work/diff.txt"; fail "rollouts differ between OpenBLAS and the reference libraries"; }
-datasets=$(h5ls -r "$work/reference.h5" | grep -c Dataset)
+# Every dataset, compared by an independent reader (h5diff per dataset: the root attributes hold
+# the creation time, which may differ by a second).
+datasets=0
+while read -r path kind _; do
+  [[ $kind == Dataset ]] || continue
+  h5diff "$work/openblas.h5" "$work/reference.h5" "$path" "$path" >"$work/diff.txt" 2>&1 ||
+    { head -20 "$work/diff.txt"; fail "rollout dataset $path differs between OpenBLAS and the reference libraries"; }
+  datasets=$((datasets + 1))
+done < <(h5ls -r "$work/reference.h5")
 [[ $datasets -gt 0 ]] || fail "the rollout file has no datasets"
 echo "math libraries: pinned (reference BLAS / LAPACK, Release Simbody); golden trajectory and $datasets rollout datasets identical with $openblas first on LD_LIBRARY_PATH"
