@@ -21,7 +21,7 @@ jobs="${MTAC_SIMBODY_JOBS:-$(nproc)}"
 stamp="$prefix/.mtac-simbody-release.stamp"
 recipe="recipe 2"  # bump when the build below changes
 
-if [[ -f "$stamp" ]] && head -n1 "$stamp" | grep -qx "$recipe"; then
+if [[ -f "$stamp" && "$(head -n1 "$stamp")" == "$recipe" ]]; then
   echo "simbody: Release build found at $prefix"
   exit 0
 fi
