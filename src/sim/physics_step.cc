@@ -110,7 +110,7 @@ int FindTouchingPoints(const RobotModel& model, const TerrainSurface& surface, S
     }
   }
   for (int i = 0; i < m; ++i) {
-    const ContactPoint& cp = model.contact_points[s.touching[i] / kMaxContactsPerSphere];
+    const ContactPoint& cp = model.contact_points[ContactPointOfSlot(s.touching[i])];
     s.problem.penetration_m[i] = depth[i];
     const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B - cp.radius_m * s.problem.normal_G[i];
     s.station_B[i] = s.X_GB[cp.body].inverse() * p_G;
@@ -132,7 +132,7 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
   data.num_cached_points = n;
   s.J.resize(3 * n, model.nu);
   for (int i = 0; i < n; ++i) {
-    const ContactPoint& cp = model.contact_points[data.cached_points[i] / kMaxContactsPerSphere];
+    const ContactPoint& cp = model.contact_points[ContactPointOfSlot(data.cached_points[i])];
     const Vec3 p_G = i < m ? Vec3(s.X_GB[cp.body] * s.station_B[i])
                            : Vec3(s.X_GB[cp.body] * cp.p_BC_B - Vec3(0, 0, cp.radius_m));
     StationJacobian(model, s, cp.body, p_G, s.J.middleRows<3>(3 * i));
@@ -194,7 +194,7 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
   }
   s.J.resize(3 * m, model.nu);
   for (int i = 0; i < m; ++i) {
-    const int b = model.contact_points[s.touching[i] / kMaxContactsPerSphere].body;
+    const int b = model.contact_points[ContactPointOfSlot(s.touching[i])].body;
     StationJacobian(model, s, b, s.X_GB[b] * s.station_B[i], s.J.middleRows<3>(3 * i));
   }
   const double dt = model.config.dt_s;
@@ -221,7 +221,7 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
   }
   std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
   for (int i = 0; i < m; ++i) {
-    const ContactPoint& cp = model.contact_points[s.touching[i] / kMaxContactsPerSphere];
+    const ContactPoint& cp = model.contact_points[ContactPointOfSlot(s.touching[i])];
     data.was_touching[s.touching[i]] = 1;
     const Vec3 f = s.F.segment<3>(3 * i);
     if (cp.foot >= 0)

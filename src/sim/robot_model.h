@@ -27,6 +27,7 @@ struct ContactPoint {
 // and the riser; a block's inner corner: the tread and two sides). Contact slot
 // `point * kMaxContactsPerSphere + k` is the k-th touch of contact point `point`.
 inline constexpr int kMaxContactsPerSphere = 3;
+inline constexpr int ContactPointOfSlot(int slot) { return slot / kMaxContactsPerSphere; }
 
 struct RobotModel {
   RobotDescription description;

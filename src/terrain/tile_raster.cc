@@ -14,4 +14,15 @@ void TileRaster::Fill(int x0, int x1, int y0, int y1, int32_t value) {
     for (int y = y0; y < y1; ++y) at(x, y) = value;
 }
 
+Heightfield TileHeightfield(const TileRaster& tile) {
+  Heightfield f;
+  f.nx = tile.width_px;
+  f.ny = tile.length_px;
+  f.cell_size_m = tile.horizontal_scale_m;
+  f.height_m.resize(tile.units.size());
+  for (size_t k = 0; k < tile.units.size(); ++k)
+    f.height_m[k] = static_cast<float>(tile.units[k] * tile.vertical_scale_m);
+  return f;
+}
+
 }  // namespace mtac::terrain

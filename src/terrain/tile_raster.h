@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "terrain/heightfield.h"
+
 namespace mtac::terrain {
 
 struct TileRaster {
@@ -29,5 +31,9 @@ struct TileRaster {
   // Sets the half-open pixel box [x0, x1) x [y0, y1), clipped to the tile, to `value`.
   void Fill(int x0, int x1, int y0, int y1, int32_t value);
 };
+
+// The tile alone as a heightfield: vertex (x, y) at (x, y) x horizontal_scale_m from the origin,
+// height units x vertical_scale_m.
+Heightfield TileHeightfield(const TileRaster& tile);
 
 }  // namespace mtac::terrain

@@ -111,13 +111,7 @@ terrain::Heightfield Pyramid(double cell_m) {
   const int n = static_cast<int>(std::lround(8.0 / cell_m));
   terrain::TileRaster tile(n, n, cell_m, 0.005);
   terrain::PyramidStairs(tile, 0.31, 0.14, 1.0);
-  terrain::Heightfield f;
-  f.nx = f.ny = n;
-  f.cell_size_m = cell_m;
-  f.height_m.resize(tile.units.size());
-  for (size_t k = 0; k < tile.units.size(); ++k)
-    f.height_m[k] = static_cast<float>(tile.units[k] * tile.vertical_scale_m);
-  return f;
+  return terrain::TileHeightfield(tile);
 }
 
 TEST_CASE("terrain surface: the contact does not depend on the raster's cell size", "[sim]") {

@@ -10,17 +10,6 @@
 namespace mtac::terrain {
 namespace {
 
-Heightfield FromTile(const TileRaster& tile) {
-  Heightfield f;
-  f.nx = tile.width_px;
-  f.ny = tile.length_px;
-  f.cell_size_m = tile.horizontal_scale_m;
-  f.height_m.resize(tile.units.size());
-  for (size_t k = 0; k < tile.units.size(); ++k)
-    f.height_m[k] = static_cast<float>(tile.units[k] * tile.vertical_scale_m);
-  return f;
-}
-
 std::pair<int, int> Shift(const CollisionMesh& mesh, int ix, int iy) {
   return {mesh.shift_x[mesh.index(ix, iy)], mesh.shift_y[mesh.index(ix, iy)]};
 }
@@ -32,7 +21,7 @@ TEST_CASE("collision mesh: a stair tile at d = 0.5 moves the lower vertices of e
   PyramidStairs(tile, 0.31, 0.14, 1.0);
   REQUIRE(tile.at(3, 40) == 28);
   REQUIRE(tile.at(2, 40) == 0);
-  const Heightfield field = FromTile(tile);
+  const Heightfield field = TileHeightfield(tile);
   const CollisionMesh mesh = BuildCollisionMesh(field, 0.75, 0.1);
   // Riser cell, low side at -x: (2, 40) is 28 units below (3, 40) and below its diagonal (3, 41),
   // so it moves +x, and +y too (move_y is 0, so the corner move applies): onto x = 0.3.
@@ -68,7 +57,7 @@ TEST_CASE("collision mesh: jumps up to the threshold are left as slopes", "[terr
     TileRaster tile(20, 10, 0.1, 0.005);
     for (int x = 0; x < 20; ++x)
       for (int y = 0; y < 10; ++y) tile.at(x, y) = jump_units * x;
-    const CollisionMesh mesh = BuildCollisionMesh(FromTile(tile), 0.75, 0.1);
+    const CollisionMesh mesh = BuildCollisionMesh(TileHeightfield(tile), 0.75, 0.1);
     for (size_t k = 0; k < mesh.shift_x.size(); ++k) {
       CHECK(mesh.shift_x[k] == 0);
       CHECK(mesh.shift_y[k] == 0);
@@ -79,7 +68,7 @@ TEST_CASE("collision mesh: jumps up to the threshold are left as slopes", "[terr
   TileRaster tile(20, 10, 0.1, 0.005);
   for (int x = 0; x < 20; ++x)
     for (int y = 0; y < 10; ++y) tile.at(x, y) = 16 * x;
-  const Heightfield field = FromTile(tile);
+  const Heightfield field = TileHeightfield(tile);
   const CollisionMesh mesh = BuildCollisionMesh(field, 0.75, 0.1);
   CHECK(Shift(mesh, 0, 0) == std::pair{1, 1});
   CHECK(Shift(mesh, 0, 9) == std::pair{1, 0});
@@ -89,7 +78,7 @@ TEST_CASE("collision mesh: jumps up to the threshold are left as slopes", "[terr
 TEST_CASE("collision mesh: the height bound covers every vertex within reach", "[terrain]") {
   TileRaster tile(30, 30, 0.1, 0.005);
   tile.at(20, 20) = 100;  // a 0.5 m spike
-  const Heightfield field = FromTile(tile);
+  const Heightfield field = TileHeightfield(tile);
   const CollisionMesh mesh = BuildCollisionMesh(field, 0.75, 0.1);
   REQUIRE(mesh.reach_cells == 3);
   CHECK(mesh.height_bound_m[mesh.index(17, 23)] == Approx(0.5));
