@@ -278,7 +278,7 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
     std::copy_n(v, kNumRewardTerms, robots_[i].episode_terms.begin());
   });
   stats_ = EnvStatistics{};
-  stats_.level_counts.assign(num_terrain_levels(), 0);
+  ClearLevelStatistics();
 }
 
 }  // namespace mtac::env

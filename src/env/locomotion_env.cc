@@ -74,7 +74,7 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
   }
   observations_.assign(static_cast<size_t>(config_.num_envs) * observation_size_, 0.0f);
   height_scratch_.assign(config_.observations.num_height_points(), 0.0);
-  stats_.level_counts.assign(num_terrain_levels(), 0);
+  ClearLevelStatistics();
   Reset();
 }
 
@@ -98,7 +98,7 @@ void LocomotionEnv::Reset() {
                           : num_rows - 1;
       r.level = static_cast<int>(r.rng.UniformInt(0, top));
     }
-    ResetRobot(i, /*first=*/true);
+    ResetRobot(i, /*first=*/true, /*fell=*/false);
     if (config_.init_state.init_at_random_ep_len)
       r.episode_step = static_cast<long>(r.rng.UniformInt(0, max_episode_steps_ - 1));
     WriteObservation(i,
@@ -107,16 +107,21 @@ void LocomotionEnv::Reset() {
   }
 }
 
-void LocomotionEnv::ResetRobot(int i, bool first) {
+void LocomotionEnv::ResetRobot(int i, bool first, bool fell) {
   Robot& r = robots_[i];
   const sim::RobotData& d = batch_.data(i);
   if (terrain_ && !first && config_.terrain.curriculum && !r.fixed_start) {
     const Eigen::Vector3d p = sim::p_GB_G(d);
     const double distance = std::hypot(p.x() - r.origin_G.x(), p.y() - r.origin_G.y());
     const double command_xy = std::hypot(r.command.lin_vel_x_mps, r.command.lin_vel_y_mps);
-    r.level = UpdateTerrainLevel(r.level, distance, command_xy, config_.episode_length_s,
-                                 terrain_->tile_length_m, terrain_->num_rows, r.rng)
-                  .level;
+    const CurriculumOutcome outcome =
+        UpdateTerrainLevel(r.level, distance, command_xy, config_.episode_length_s,
+                           terrain_->tile_length_m, terrain_->num_rows, r.rng);
+    ++stats_.level_episodes[r.level];
+    stats_.level_falls[r.level] += fell;
+    stats_.level_promotions[r.level] += outcome.promoted;
+    stats_.level_demotions[r.level] += outcome.demoted;
+    r.level = outcome.level;
   }
   sim::InitialState s;
   const InitStateConfig& init = config_.init_state;
@@ -187,7 +192,7 @@ void LocomotionEnv::SetStartPose(int i, const Eigen::Vector3d& p_GB_G, double ya
 }
 
 void LocomotionEnv::RestartEpisode(int i) {
-  ResetRobot(i, /*first=*/false);
+  ResetRobot(i, /*first=*/false, /*fell=*/false);
   WriteObservation(i, std::span<float>(observations_)
                           .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
 }
@@ -278,7 +283,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
       out.time_outs[i] = 0;
       ++stats_.num_episodes;
       ++stats_.num_terminations;
-      ResetRobot(i, /*first=*/false);
+      ResetRobot(i, /*first=*/false, /*fell=*/true);
       WriteObservation(i,
                        std::span<float>(observations_)
                            .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
@@ -354,7 +359,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
         total += r.episode_terms[t];
       }
       stats_.episode_reward_total += total;
-      ResetRobot(i, /*first=*/false);
+      ResetRobot(i, /*first=*/false, terminated);
     }
     if (push)
       batch_.SetBaseHorizontalVelocity(i,
@@ -372,8 +377,15 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
 EnvStatistics LocomotionEnv::TakeStatistics() {
   EnvStatistics s = stats_;
   stats_ = EnvStatistics{};
-  stats_.level_counts.assign(s.level_counts.size(), 0);
+  ClearLevelStatistics();
   return s;
+}
+
+void LocomotionEnv::ClearLevelStatistics() {
+  const size_t n = static_cast<size_t>(num_terrain_levels());
+  for (auto* v : {&stats_.level_counts, &stats_.level_episodes, &stats_.level_falls,
+                  &stats_.level_promotions, &stats_.level_demotions})
+    v->assign(n, 0);
 }
 
 int LocomotionEnv::num_terrain_levels() const { return terrain_ ? terrain_->num_rows : 1; }

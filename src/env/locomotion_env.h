@@ -37,8 +37,11 @@ struct EnvStatistics {
   double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step
   double sum_terrain_level = 0.0;           // per robot step
   std::vector<long> level_counts;           // robot steps spent at each terrain level
-  long num_first_contacts = 0;              // foot touch-downs
-  double sum_swing_time_s = 0.0;            // air time of those swings
+  // Curriculum episodes ended at each terrain level (the level the episode was played on), and of
+  // those: ended by a fall (termination or simulator failure), promoted, demoted.
+  std::vector<long> level_episodes, level_falls, level_promotions, level_demotions;
+  long num_first_contacts = 0;    // foot touch-downs
+  double sum_swing_time_s = 0.0;  // air time of those swings
   // Per-term reward sums of ended episodes, each divided by episode_length_s (as legged_gym logs).
   std::array<double, kNumRewardTerms> episode_reward_terms{};
   double episode_reward_total = 0.0;
@@ -119,7 +122,9 @@ class LocomotionEnv final : public VecEnv {
     std::array<double, kNumRewardTerms> episode_terms{};
   };
 
-  void ResetRobot(int i, bool first);
+  // `fell`: the episode that ends here ended by a termination (counted per level).
+  void ResetRobot(int i, bool first, bool fell);
+  void ClearLevelStatistics();
   void ResampleCommand(int i);
   void ReadJointState(int i);
   void WriteObservation(int i, std::span<float> row);

@@ -22,6 +22,7 @@ add_library(mtac_stages STATIC
   train_high_stage.cc
   training_log.cc
   training_plots.cc
+  curriculum_table.cc
   trial_rollout.cc)
 target_link_libraries(mtac_stages PUBLIC mtac_terrain mtac_env mtac_rl mtac_eval mtac_hrl)
 mtac_warnings(mtac_stages)

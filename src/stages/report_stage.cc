@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "eval/paper_results.h"
 #include "eval/results_table.h"
+#include "stages/curriculum_table.h"
 #include "stages/high_level_training_plots.h"
 #include "stages/high_policy_file.h"
 #include "stages/policy_file.h"
@@ -29,6 +30,7 @@ namespace mtac::stages {
 namespace {
 
 constexpr char kTestMap[] = "test_map";
+constexpr int kCurriculumTableIterations = 50;  // the curriculum table sums these last iterations
 
 std::string Format(const char* format, double value) {
   if (std::isnan(value)) return "-";
@@ -128,6 +130,8 @@ struct Inputs {
   std::vector<std::string> terrains;           // schema mtac.terrain
   std::vector<std::string> notes;              // files skipped, and why
   std::vector<std::string> high_level_curves;  // PNGs of the high-level policies' training logs
+  // Per-level curriculum outcomes at the end of training, one per policy that logged them.
+  std::vector<std::pair<std::string, eval::Table>> curriculum_tables;
 };
 
 int64_t YamlInt(const YAML::Node& root, const char* section, const char* key, int64_t fallback) {
@@ -559,6 +563,15 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     s << "![training curves](training_curves.png)\n\n";
   else
     s << "No policy file with a training log was found.\n\n";
+  if (!inputs.curriculum_tables.empty())
+    s << "### Curriculum outcomes at the end of training\n\nPer terrain level, over the last "
+      << kCurriculumTableIterations
+      << " iterations of training: the share of robot steps spent there, the curriculum episodes "
+         "that ended there, and of those the falls, promotions (walked more than half a tile), "
+         "demotions (walked less than half the commanded distance) and the rest, which stayed. "
+         "A robot promoted from the top level restarts on a random level.\n\n";
+  for (const auto& [name, table] : inputs.curriculum_tables)
+    s << "#### " << name << "\n\n" << eval::ToMarkdown(table) << "\n";
   for (const std::string& png : inputs.high_level_curves)
     s << "![high-level training curves](" << png << ")\n\n";
   for (const auto& note : inputs.notes) s << "- " << note << "\n";
@@ -656,6 +669,12 @@ ReportSummary RunReport(const ReportOptions& options) {
       have_curves = true;
     } catch (const Error& error) {
       inputs.notes.push_back(std::string("training curves failed: ") + error.what());
+    }
+    for (const auto& info : inputs.policies) {
+      eval::Table table = CurriculumOutcomeTable(info.path, kCurriculumTableIterations);
+      if (!table.rows.empty())
+        inputs.curriculum_tables.emplace_back(info.name + " (`" + info.path + "`)",
+                                              std::move(table));
     }
   }
   // The high-level controllers' own training logs.

@@ -47,6 +47,11 @@ std::vector<std::string> LogColumns(int num_levels) {
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     columns.push_back("reward_" + std::string(env::RewardTermName(t)));
   for (int l = 0; l < num_levels; ++l) columns.push_back("level_fraction_" + std::to_string(l));
+  // Curriculum episodes ended per level in this iteration, and of those falls, promotions and
+  // demotions (counts; the training report sums them over the last iterations).
+  for (const char* what :
+       {"level_episodes_", "level_falls_", "level_promotions_", "level_demotions_"})
+    for (int l = 0; l < num_levels; ++l) columns.push_back(what + std::to_string(l));
   return columns;
 }
 
@@ -80,6 +85,9 @@ std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistic
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
   for (long count : s.level_counts) row.push_back(count / steps);
+  for (const auto* counts :
+       {&s.level_episodes, &s.level_falls, &s.level_promotions, &s.level_demotions})
+    for (long count : *counts) row.push_back(static_cast<double>(count));
   return row;
 }
 

@@ -1,0 +1,50 @@
+#include "stages/curriculum_table.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "core/hdf5_file.h"
+#include "stages/policy_file.h"
+
+namespace mtac::stages {
+namespace {
+
+std::string Percent(double numerator, double denominator) {
+  if (denominator <= 0.0) return "-";
+  char buffer[16];
+  std::snprintf(buffer, sizeof(buffer), "%.0f %%", 100.0 * numerator / denominator);
+  return buffer;
+}
+
+}  // namespace
+
+eval::Table CurriculumOutcomeTable(const std::filesystem::path& policy, int num_last_iterations) {
+  const h5::Reader r = h5::Reader::OpenArtifact(policy, kPolicySchema, kPolicySchemaVersion);
+  eval::Table t;
+  if (!r.Has("/log/level_episodes_0")) return t;
+  const size_t num_rows = r.ReadArray<double>("/log/iteration").data.size();
+  const size_t first = num_rows - std::min<size_t>(num_rows, std::max(num_last_iterations, 1));
+  const auto sum = [&](const std::string& name) {
+    const auto column = r.ReadArray<double>("/log/" + name).data;
+    double total = 0.0;
+    for (size_t i = first; i < column.size(); ++i) total += column[i];
+    return total;
+  };
+  t.header = {"level", "time share", "episodes", "falls", "promoted", "demoted", "stayed"};
+  t.align = {eval::Align::kRight, eval::Align::kRight, eval::Align::kRight, eval::Align::kRight,
+             eval::Align::kRight, eval::Align::kRight, eval::Align::kRight};
+  for (int level = 0; r.Has("/log/level_episodes_" + std::to_string(level)); ++level) {
+    const std::string l = std::to_string(level);
+    const double episodes = sum("level_episodes_" + l);
+    const double promoted = sum("level_promotions_" + l);
+    const double demoted = sum("level_demotions_" + l);
+    const double share = sum("level_fraction_" + l) / static_cast<double>(num_rows - first);
+    t.AddRow({l, Percent(share, 1.0), std::to_string(static_cast<long>(episodes)),
+              Percent(sum("level_falls_" + l), episodes), Percent(promoted, episodes),
+              Percent(demoted, episodes), Percent(episodes - promoted - demoted, episodes)});
+  }
+  return t;
+}
+
+}  // namespace mtac::stages
