@@ -12,6 +12,8 @@ terrain:
   test_map:
     num_maps: 1
     num_sections: 2
+    bands:
+      num_maps: 1
 train_expert:
   env:
     num_envs: 8
@@ -42,5 +44,6 @@ evaluate:
     num_trials: 1
   test_map:
     num_trials: 1
+    num_trials_per_band: 1
   trial:
     time_budget_factor: 0.25

@@ -3,7 +3,10 @@
 # difficulty and 0.75 and 1.75 m/s, by completion rate; and the integrated MTAC controller
 # against the generalist and each single expert on the test map. Protocol: docs/evaluation.md.
 # Profiles set policy_suffix (their policies are NAME_PROFILE.h5; quick's are NAME.h5) and the
-# budget: rows.num_trials (default 15), test_map.num_trials (12), trial.time_budget_factor (2).
+# budget: rows.num_trials (default 15), test_map.num_trials (12), test_map.num_trials_per_band
+# (24), trial.time_budget_factor (2).
+# Trial k of a cell runs terrain realization (course) k and a start keyed by the cell and k, so
+# every policy gets the same trials in every sweep (docs/evaluation.md, "Trials").
 name: paper
 seed: 1
 policies:
@@ -22,7 +25,9 @@ rows:
 test_map:
   terrain_file: artifacts/terrain/test_map_eval.h5  # held out: train-high trains on test_map.h5
   policies: [mtac, generalist, bumpy_expert, stairs_expert, steps_expert]
-  velocities_mps: [1.0]
+  velocities_mps: [1.0, 0.75]
+  difficulty_scales: [0.25, 0.5, 0.75]  # the bands of test_map_eval.yaml
+  # num_trials_per_band keeps its default (24) so that profiles can change it.
 trial:
   lookahead_m: 4.0        # steer toward the centre line 4 m ahead (a blind robot drifts otherwise)
   start_jitter_y_m: 0.25

@@ -1,6 +1,8 @@
 # Evaluation rows (paper Sec. IV.A): for each terrain type and difficulty scale s, a 1 x 5 row whose
 # k-th section has difficulty s * k / 5; the robot starts 2 m before section 1 and succeeds when it
-# crosses the finish line after section 5. Realizations differ in their random bumps and blocks.
+# crosses the finish line after section 5. Realizations differ in their random bumps and blocks;
+# trial k of a cell runs realization k, so the 30 trials per cell of the paper-scale sweep each
+# have their own terrain (docs/evaluation.md, "Trials").
 seed: 7
 layout: eval_rows
 raster:
@@ -12,7 +14,7 @@ eval_rows:
     - {name: steps, family: discrete_obstacles}
   difficulty_scales: [0.5, 1.0]
   num_sections: 5
-  num_realizations: 3
+  num_realizations: 30
   start_margin_m: 2.0
 family_params:
   bumps:

@@ -236,6 +236,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
   const int num_envs = config_.num_envs;
   double action_d[64];
   for (int i = 0; i < num_envs; ++i) {
+    if (!batch_.active(i)) continue;
     Robot& r = robots_[i];
     std::copy(r.action.begin(), r.action.end(), r.last_action.begin());
     for (int k = 0; k < num_dofs_; ++k) {
@@ -253,6 +254,12 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
   const TerminationConfig& tc = config_.termination;
   std::array<double, kNumRewardTerms> terms{}, weighted{};
   for (int i = 0; i < num_envs; ++i) {
+    if (!batch_.active(i)) {
+      out.rewards[i] = 0.0f;
+      out.dones[i] = 0;
+      out.time_outs[i] = 0;
+      continue;
+    }
     Robot& r = robots_[i];
     const sim::RobotData& d = batch_.data(i);
     ++r.episode_step;

@@ -70,6 +70,11 @@ class LocomotionEnv final : public VecEnv {
   // automatic reset would; the next GetObservations() shows its new state (train-high: a robot
   // that reached its goal starts the next course).
   void RestartEpisode(int i);
+  // Evaluation: an inactive robot is neither simulated nor observed; Step() leaves its state,
+  // observation and statistics as they are and reports it with reward 0 and not done. Training
+  // keeps every robot active.
+  void SetActive(int i, bool active) { batch_.SetActive(i, active); }
+  bool active(int i) const { return batch_.active(i); }
 
   EnvStatistics TakeStatistics();
   // The complete state of every robot and of the simulator (env_state_io.cc), so that training

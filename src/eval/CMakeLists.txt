@@ -4,6 +4,7 @@ add_library(mtac_eval STATIC
   results_table.cc
   sweep_config.cc
   trial_judge.cc
+  sign_test.cc
   wilson.cc)
 target_link_libraries(mtac_eval PUBLIC mtac_core)
 mtac_warnings(mtac_eval)

@@ -61,6 +61,8 @@ std::string SweepConfig::Validate() const {
   if (repeated(rows.velocities_mps)) return "rows.velocities_mps: a speed is listed twice";
   if (repeated(test_map.policies)) return "test_map.policies: a policy is listed twice";
   if (repeated(test_map.velocities_mps)) return "test_map.velocities_mps: a speed is listed twice";
+  if (repeated(test_map.difficulty_scales))
+    return "test_map.difficulty_scales: a scale is listed twice";
   if (rows.terrain_file.empty()) return "rows.terrain_file: expected a terrain file";
   if (test_map.terrain_file.empty()) return "test_map.terrain_file: expected a terrain file";
   return "";

@@ -55,13 +55,20 @@ struct TestMapSweepConfig {
   std::string terrain_file = "artifacts/terrain/test_map.h5";
   std::vector<std::string> policies;  // none: no test-map trials
   std::vector<double> velocities_mps = {1.0};
-  int num_trials = 12;  // per (policy, speed); cycles through the courses of the map
+  int num_trials = 12;  // per (policy, speed) on the held-out courses; trial k runs course k mod n
+  // Difficulty bands: courses of the test_map layout's `bands` (terrain_type "test_map_band")
+  // whose sections all have difficulty s; num_trials_per_band per (policy, band, speed), trial k
+  // on the band's k-th course (cycling when there are fewer).
+  std::vector<double> difficulty_scales;
+  int num_trials_per_band = 24;
   template <class V>
   void Visit(V& v) {
     v("terrain_file", terrain_file);
     v("policies", policies);
     v("velocities_mps", velocities_mps, Check::Positive());
     v("num_trials", num_trials, Check::NonNegative());
+    v("difficulty_scales", difficulty_scales, Check::Positive());
+    v("num_trials_per_band", num_trials_per_band, Check::NonNegative());
   }
 };
 
@@ -78,6 +85,10 @@ struct TrialConfig {
   // far ahead of the base (pure pursuit); 0 holds the heading +x.
   double lookahead_m = 0.0;
   int rollout_stride_steps = 2;  // one rollout sample every this many control steps
+  // A trial is "stuck" (an outcome of its own) when the base has not moved stuck_progress_m
+  // further along the course than its best for stuck_after_s; 0 disables the rule.
+  double stuck_after_s = 10.0;
+  double stuck_progress_m = 0.5;
   // The terrain surface the trials run on (sim/terrain_surface.h): "policy", the one each policy
   // was trained on (its own contact.terrain_surface), or "trimesh" / "bilinear" for all of them
   // (the cross-evaluation of docs/simulation.md, "Terrain surface").
@@ -90,6 +101,8 @@ struct TrialConfig {
     v("heading_gain", heading_gain, Check::NonNegative());
     v("lookahead_m", lookahead_m, Check::NonNegative());
     v("rollout_stride_steps", rollout_stride_steps, Check::Positive());
+    v("stuck_after_s", stuck_after_s, Check::NonNegative());
+    v("stuck_progress_m", stuck_progress_m, Check::NonNegative());
     v("terrain_surface", terrain_surface, Check::OneOf({"policy", "trimesh", "bilinear"}));
   }
 };

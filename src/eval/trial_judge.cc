@@ -16,15 +16,20 @@ const char* OutcomeName(TrialOutcome outcome) {
       return "left_course";
     case TrialOutcome::kSimFailure:
       return "sim_failure";
+    case TrialOutcome::kStuck:
+      return "stuck";
   }
   return "unknown";
 }
 
-TrialJudge::TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s)
+TrialJudge::TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s,
+                       const StuckRule& stuck)
     : limits_(limits),
       time_limit_steps_(time_limit_steps),
       dt_s_(dt_s),
-      last_x_m_(limits.start_x_m) {}
+      stuck_(stuck),
+      last_x_m_(limits.start_x_m),
+      best_x_m_(limits.start_x_m) {}
 
 TrialOutcome TrialJudge::Update(double x_m, double y_m, bool terminated, bool sim_failure) {
   if (decided()) return outcome_;
@@ -35,6 +40,12 @@ TrialOutcome TrialJudge::Update(double x_m, double y_m, bool terminated, bool si
   last_x_m_ = x_m;
   if (x_m >= limits_.finish_x_m) return outcome_ = TrialOutcome::kFinished;
   if (y_m < limits_.y_min_m || y_m > limits_.y_max_m) return outcome_ = TrialOutcome::kLeftCourse;
+  if (x_m >= best_x_m_ + stuck_.progress_m) {
+    best_x_m_ = x_m;
+    best_step_ = steps_;
+  } else if (stuck_.window_s > 0.0 && (steps_ - best_step_) * dt_s_ >= stuck_.window_s - 1e-9) {
+    return outcome_ = TrialOutcome::kStuck;
+  }
   if (steps_ >= time_limit_steps_) return outcome_ = TrialOutcome::kTimedOut;
   return outcome_;
 }

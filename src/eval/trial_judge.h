@@ -6,7 +6,9 @@
 //   2. ended by a termination (base contact) -> fell
 //   3. base x at or past the finish line     -> finished (success)
 //   4. base y outside the course             -> left_course
-//   5. time limit reached                    -> timed_out
+//   5. no forward progress for a while       -> stuck (base x has not gained stuck.progress_m
+//      over its best so far within the last stuck.window_s; disabled when window_s is 0)
+//   6. time limit reached                    -> timed_out
 // so a robot that crosses the line in the step it falls has fallen, and a robot that crosses the
 // line in the last allowed step has finished.
 
@@ -14,9 +16,9 @@
 
 namespace mtac::eval {
 
-enum class TrialOutcome { kRunning, kFinished, kFell, kTimedOut, kLeftCourse, kSimFailure };
+enum class TrialOutcome { kRunning, kFinished, kFell, kTimedOut, kLeftCourse, kSimFailure, kStuck };
 
-// "running", "finished", "fell", "timed_out", "left_course", "sim_failure".
+// "running", "finished", "fell", "timed_out", "left_course", "sim_failure", "stuck".
 const char* OutcomeName(TrialOutcome outcome);
 
 // Lines of a course in the world frame G.
@@ -27,9 +29,16 @@ struct CourseLimits {
   double y_max_m = 0.0;
 };
 
+// When a robot that makes no headway is called stuck.
+struct StuckRule {
+  double window_s = 0.0;    // no new best x by progress_m for this long; 0 disables the rule
+  double progress_m = 0.0;  // the forward gain that counts as progress
+};
+
 class TrialJudge {
  public:
-  TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s);
+  TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s,
+             const StuckRule& stuck = {});
 
   // After one more control step: base position and how the environment ended the episode, if it
   // did. Returns the outcome (kRunning while undecided); once decided, further calls change
@@ -47,8 +56,11 @@ class TrialJudge {
   CourseLimits limits_;
   long time_limit_steps_;
   double dt_s_;
+  StuckRule stuck_;
   long steps_ = 0;
   double last_x_m_;
+  double best_x_m_;     // the furthest x at which progress was last counted
+  long best_step_ = 0;  // the step it was reached
   TrialOutcome outcome_ = TrialOutcome::kRunning;
 };
 

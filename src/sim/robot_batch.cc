@@ -25,6 +25,9 @@ RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::H
                                                     MaxContactRadius(*model_));
   data_.reserve(num_robots);
   for (int i = 0; i < num_robots; ++i) data_.push_back(MakeRobotData(*model_));
+  active_.assign(num_robots, 1);
+  num_active_ = num_robots;
+  active_list_.reserve(num_robots);
   const int threads = pool_.num_threads();
   for (int w = 0; w <= threads; ++w)
     chunk_begin_.push_back(static_cast<int>(static_cast<long>(num_robots) * w / threads));
@@ -53,15 +56,42 @@ void RobotBatch::SetAction(int robot, const double* action) {
 void RobotBatch::Step() { StepPhysics(model_->config.decimation); }
 
 void RobotBatch::StepPhysics(int num_steps) {
+  if (num_active_ == num_robots()) {
+    auto job = [&](int w) {
+      Worker& worker = *workers_[w];
+      for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
+        SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
+        for (int k = 0; k < num_steps; ++k)
+          StepRobot(*model_, *surface_, inst, worker.scratch, data_[i]);
+      }
+    };
+    pool_.ParallelFor(pool_.num_threads(), job);
+    return;
+  }
+  // Some robots are inactive: share the active ones evenly. A worker steps a robot of another
+  // chunk with its own instance for that robot's added mass (built on first use).
+  active_list_.clear();
+  for (int i = 0; i < num_robots(); ++i)
+    if (active_[i]) active_list_.push_back(i);
+  const long m = static_cast<long>(active_list_.size());
+  const int threads = pool_.num_threads();
   auto job = [&](int w) {
     Worker& worker = *workers_[w];
-    for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
-      SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
-      for (int k = 0; k < num_steps; ++k)
-        StepRobot(*model_, *surface_, inst, worker.scratch, data_[i]);
+    for (long a = m * w / threads; a < m * (w + 1) / threads; ++a) {
+      RobotData& d = data_[active_list_[a]];
+      SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);
+      for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *surface_, inst, worker.scratch, d);
     }
   };
-  pool_.ParallelFor(pool_.num_threads(), job);
+  pool_.ParallelFor(threads, job);
+}
+
+void RobotBatch::SetActive(int robot, bool active) {
+  ThrowUnless(robot >= 0 && robot < num_robots(),
+              "sim batch: robot " + std::to_string(robot) + " out of range");
+  if ((active_[robot] != 0) == active) return;
+  active_[robot] = active ? 1 : 0;
+  num_active_ += active ? 1 : -1;
 }
 
 void RobotBatch::SetInitialState(int robot, const InitialState& state) {

@@ -43,10 +43,17 @@ class RobotBatch {
 
   // PD targets from an action (num_dofs values, DOF order), held until the next call.
   void SetAction(int robot, const double* action);
-  // One control step (config.decimation physics steps) for every robot.
+  // One control step (config.decimation physics steps) for every active robot.
   void Step();
-  // `num_steps` physics steps for every robot.
+  // `num_steps` physics steps for every active robot.
   void StepPhysics(int num_steps);
+  // An inactive robot is not stepped: its data stays as it is until it is made active again
+  // (evaluation stops simulating robots whose trial is decided). All robots start active. While
+  // some are inactive, the active ones are shared evenly among the threads; a robot's trajectory
+  // does not depend on which thread steps it.
+  void SetActive(int robot, bool active);
+  bool active(int robot) const { return active_[robot] != 0; }
+  int num_active() const { return num_active_; }
 
   // Initial state, restored exactly by Reset(robot).
   void SetInitialState(int robot, const InitialState& state);
@@ -71,6 +78,9 @@ class RobotBatch {
   std::vector<RobotData> data_;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<int> chunk_begin_;  // robots [chunk_begin_[w], chunk_begin_[w + 1]) on worker w
+  std::vector<uint8_t> active_;   // per robot
+  int num_active_ = 0;
+  std::vector<int> active_list_;  // scratch: the active robots, rebuilt by StepPhysics
   ThreadPool pool_;
 };
 

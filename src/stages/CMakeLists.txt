@@ -23,6 +23,10 @@ add_library(mtac_stages STATIC
   training_log.cc
   training_plots.cc
   curriculum_table.cc
-  trial_rollout.cc)
+  paired_comparison.cc
+  report_text.cc
+  trial_rollout.cc
+  trial_plan.cc
+  trial_batch.cc)
 target_link_libraries(mtac_stages PUBLIC mtac_terrain mtac_env mtac_rl mtac_eval mtac_hrl)
 mtac_warnings(mtac_stages)

@@ -1,20 +1,17 @@
 #include "stages/curriculum_table.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
 #include "core/hdf5_file.h"
 #include "stages/policy_file.h"
+#include "stages/report_text.h"
 
 namespace mtac::stages {
 namespace {
 
-std::string Percent(double numerator, double denominator) {
-  if (denominator <= 0.0) return "-";
-  char buffer[16];
-  std::snprintf(buffer, sizeof(buffer), "%.0f %%", 100.0 * numerator / denominator);
-  return buffer;
+std::string Share(double numerator, double denominator) {
+  return denominator > 0.0 ? Percent(numerator / denominator) : "-";
 }
 
 }  // namespace
@@ -40,9 +37,9 @@ eval::Table CurriculumOutcomeTable(const std::filesystem::path& policy, int num_
     const double promoted = sum("level_promotions_" + l);
     const double demoted = sum("level_demotions_" + l);
     const double share = sum("level_fraction_" + l) / static_cast<double>(num_rows - first);
-    t.AddRow({l, Percent(share, 1.0), std::to_string(static_cast<long>(episodes)),
-              Percent(sum("level_falls_" + l), episodes), Percent(promoted, episodes),
-              Percent(demoted, episodes), Percent(episodes - promoted - demoted, episodes)});
+    t.AddRow({l, Percent(share), std::to_string(static_cast<long>(episodes)),
+              Share(sum("level_falls_" + l), episodes), Share(promoted, episodes),
+              Share(demoted, episodes), Share(episodes - promoted - demoted, episodes)});
   }
   return t;
 }

@@ -15,7 +15,7 @@ namespace mtac::stages {
 inline constexpr char kEvaluationSchema[] = "mtac.evaluation";
 inline constexpr int64_t kEvaluationSchemaVersion = 1;
 // 2: commands logged as observed; 3: NaN tracking errors for a trial without a live step
-inline constexpr int64_t kEvaluateStageVersion = 3;
+inline constexpr int64_t kEvaluateStageVersion = 4;
 
 struct EvaluateOptions {
   std::filesystem::path out;  // artifacts/eval/NAME.h5

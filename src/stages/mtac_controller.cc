@@ -1,5 +1,6 @@
 #include "stages/mtac_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -25,6 +26,10 @@ MtacController::MtacController(std::shared_ptr<const ExpertSet> experts,
     expert_actions_.emplace_back(static_cast<size_t>(num_robots) * action_size_);
   }
   expert_rows_.resize(experts_->size());
+  gathered_observations_.resize(static_cast<size_t>(num_robots) *
+                                experts_->policies.front().observation_size);
+  gathered_actions_.resize(static_cast<size_t>(num_robots) * action_size_);
+  expert_robots_.reserve(num_robots);
   due_.reserve(num_robots);
   for (hrl::Decision& d : decisions_) {
     d.confidences.assign(experts_->size(), 0.0f);
@@ -41,7 +46,7 @@ const std::vector<int>& MtacController::FindDueRobots(const env::LocomotionEnv& 
                                                       std::span<const float> observations) {
   due_.clear();
   for (int i = 0; i < num_robots_; ++i) {
-    if (!clocks_[i].due()) continue;
+    if (!clocks_[i].due() || !env.active(i)) continue;
     due_.push_back(i);
     BuildHighObservation(
         env, observations, i,
@@ -69,12 +74,33 @@ void MtacController::Decide(int i, std::span<const float> high_action) {
   previous_expert_[i] = decisions_[i].expert;
 }
 
-void MtacController::ComputeActions(std::span<const float> observations, std::span<float> actions) {
-  for (int k = 0; k < num_experts(); ++k)
-    inference_[k].Act(observations.data(), num_robots_, expert_actions_[k].data());
-  for (int i = 0; i < num_robots_; ++i) {
-    if (decisions_[i].expert < 0 || decisions_[i].duration_steps <= 0)
+void MtacController::ComputeActions(const env::LocomotionEnv& env,
+                                    std::span<const float> observations, std::span<float> actions) {
+  const size_t obs_size = static_cast<size_t>(experts_->policies.front().observation_size);
+  const size_t act_size = static_cast<size_t>(action_size_);
+  for (int i = 0; i < num_robots_; ++i)
+    if (env.active(i) && (decisions_[i].expert < 0 || decisions_[i].duration_steps <= 0))
       throw Error("MtacController: robot " + std::to_string(i) + " has no decision");
+  // Each expert on its robots only: gather their observations, run it, scatter its actions.
+  // Inference is row by row (policy_inference.h), so a robot's action does not depend on which
+  // other robots share the batch.
+  for (int k = 0; k < num_experts(); ++k) {
+    expert_robots_.clear();
+    for (int i = 0; i < num_robots_; ++i)
+      if (env.active(i) && decisions_[i].weights[k] != 0.0f) expert_robots_.push_back(i);
+    if (expert_robots_.empty()) continue;
+    const int rows = static_cast<int>(expert_robots_.size());
+    for (int r = 0; r < rows; ++r)
+      std::copy_n(observations.data() + expert_robots_[r] * obs_size, obs_size,
+                  gathered_observations_.data() + r * obs_size);
+    inference_[k].Act(gathered_observations_.data(), rows, gathered_actions_.data());
+    for (int r = 0; r < rows; ++r)
+      std::copy_n(gathered_actions_.data() + r * act_size, act_size,
+                  expert_actions_[k].data() + expert_robots_[r] * act_size);
+  }
+  for (int i = 0; i < num_robots_; ++i) {
+    if (!env.active(i)) continue;
+    // Rows of experts with weight 0 are stale; the mix skips them.
     for (int k = 0; k < num_experts(); ++k)
       expert_rows_[k] = expert_actions_[k].data() + static_cast<size_t>(i) * action_size_;
     hrl::MixExpertActions(decisions_[i].weights, expert_rows_, action_size_,

@@ -42,7 +42,7 @@ class MtacController {
   // Robot `i` decides at the next step; its previous expert is kept.
   void ForceDecision(int i) { clocks_[i].Reset(); }
 
-  // The robots whose decision is due before this control step, in increasing order; their
+  // The active robots whose decision is due before this control step, in increasing order; their
   // high-level observations are written (high_observation(i)). `observations` are the env's
   // (num_robots x experts' observation size).
   const std::vector<int>& FindDueRobots(const env::LocomotionEnv& env,
@@ -58,9 +58,13 @@ class MtacController {
   // Applies a high-level action (high_action_size() values) to robot `i`.
   void Decide(int i, std::span<const float> high_action);
 
-  // Joint actions (num_robots x action_size) of every robot from the experts, then one control
-  // step on every robot's decision clock. Every robot must have a decision.
-  void ComputeActions(std::span<const float> observations, std::span<float> actions);
+  // Joint actions (num_robots x action_size) of every active robot of `env` from the experts,
+  // then one control step on its decision clock; inactive robots (evaluation: trial decided) are
+  // skipped and their rows left as they are. Each expert runs only on the robots whose decision
+  // gives it a non-zero weight (argmax: its own robots), so the cost is one expert per robot,
+  // not all of them. Every active robot must have a decision.
+  void ComputeActions(const env::LocomotionEnv& env, std::span<const float> observations,
+                      std::span<float> actions);
 
   const hrl::Decision& decision(int i) const { return decisions_[i]; }
   const hrl::DecisionClock& clock(int i) const { return clocks_[i]; }
@@ -78,6 +82,9 @@ class MtacController {
   std::vector<PolicyInference> inference_;          // one per expert
   std::vector<std::vector<float>> expert_actions_;  // per expert (num_robots x action_size)
   std::vector<const float*> expert_rows_;           // (num_experts) scratch
+  std::vector<float> gathered_observations_;        // (num_robots x observation size) scratch
+  std::vector<float> gathered_actions_;             // (num_robots x action_size) scratch
+  std::vector<int> expert_robots_;                  // (num_robots) scratch
   std::vector<hrl::DecisionClock> clocks_;
   std::vector<hrl::Decision> decisions_;
   std::vector<int> previous_expert_;

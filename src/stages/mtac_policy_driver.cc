@@ -47,7 +47,7 @@ void MtacPolicyDriver::Act(const env::LocomotionEnv& env, std::span<const float>
   for (size_t r = 0; r < due.size(); ++r)
     controller_.Decide(due[r],
                        std::span<const float>(batch_actions_).subspan(r * act_size, act_size));
-  controller_.ComputeActions(observations, actions);
+  controller_.ComputeActions(env, observations, actions);
 }
 
 }  // namespace mtac::stages

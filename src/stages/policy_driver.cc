@@ -1,5 +1,7 @@
 #include "stages/policy_driver.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "stages/high_policy_file.h"
@@ -32,13 +34,33 @@ class SinglePolicyDriver final : public PolicyDriver {
                   std::to_string(policy_.action_size) + ") differ from its environment's (" +
                   std::to_string(env.observation_size()) + ", " +
                   std::to_string(env.action_size()) + ")");
-    inference_.Act(observations.data(), env.num_envs(), actions.data());
+    if (env.batch().num_active() == num_robots_) {
+      inference_.Act(observations.data(), num_robots_, actions.data());
+      return;
+    }
+    // Only the active robots (inference is row by row, so their actions are the same).
+    const size_t obs_size = static_cast<size_t>(policy_.observation_size);
+    const size_t act_size = static_cast<size_t>(policy_.action_size);
+    gathered_observations_.resize(static_cast<size_t>(num_robots_) * obs_size);
+    gathered_actions_.resize(static_cast<size_t>(num_robots_) * act_size);
+    int rows = 0;
+    for (int i = 0; i < num_robots_; ++i)
+      if (env.active(i))
+        std::copy_n(observations.data() + i * obs_size, obs_size,
+                    gathered_observations_.data() + rows++ * obs_size);
+    if (rows > 0) inference_.Act(gathered_observations_.data(), rows, gathered_actions_.data());
+    rows = 0;
+    for (int i = 0; i < num_robots_; ++i)
+      if (env.active(i))
+        std::copy_n(gathered_actions_.data() + rows++ * act_size, act_size,
+                    actions.data() + i * act_size);
   }
 
  private:
   LoadedPolicy policy_;
   int num_robots_;
   PolicyInference inference_;
+  std::vector<float> gathered_observations_, gathered_actions_;  // scratch, sized on first use
 };
 
 }  // namespace

@@ -29,7 +29,8 @@ class PolicyDriver {
   // Robot `robot` starts a new episode (the MTAC controller re-decides at its next Act).
   virtual void ResetEpisode(int robot) = 0;
   // Joint actions (num_robots x action_size) for the environment's current observations
-  // (num_robots x observation_size); deterministic (the policies' means).
+  // (num_robots x observation_size); deterministic (the policies' means). Rows of robots that
+  // `env` has made inactive are neither computed nor written.
   virtual void Act(const env::LocomotionEnv& env, std::span<const float> observations,
                    std::span<float> actions) = 0;
   // Names of the experts a controller switches between; empty for a single policy.

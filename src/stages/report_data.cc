@@ -190,6 +190,8 @@ std::vector<Cell> GroupCells(const Evaluation& e) {
         time_sum += t.time_to_finish_s[i];
       }
       if (t.outcome[i] == "fell") ++c.falls;
+      if (t.outcome[i] == "stuck") ++c.stuck;
+      if (t.outcome[i] == "left_course") ++c.left_course;
       distance_sum += t.distance_m[i];
       if (!std::isnan(t.mean_abs_vx_error_mps[i])) {
         ++tracked;

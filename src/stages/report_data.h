@@ -87,6 +87,8 @@ struct Cell {
   std::vector<size_t> rows;  // trial rows, in file order
   int64_t successes = 0;
   int64_t falls = 0;                   // outcome "fell"
+  int64_t stuck = 0;                   // outcome "stuck"
+  int64_t left_course = 0;             // outcome "left_course"
   eval::Interval interval;             // 95 % Wilson interval of successes / trials
   double mean_time_to_finish_s = 0.0;  // over successful trials; NaN when none
   double mean_distance_m = 0.0;

@@ -20,9 +20,11 @@
 #include "stages/curriculum_table.h"
 #include "stages/high_level_training_plots.h"
 #include "stages/high_policy_file.h"
+#include "stages/paired_comparison.h"
 #include "stages/policy_file.h"
 #include "stages/report_data.h"
 #include "stages/report_plots.h"
+#include "stages/report_text.h"
 #include "stages/train_expert_config.h"
 #include "stages/training_plots.h"
 
@@ -31,29 +33,6 @@ namespace {
 
 constexpr char kTestMap[] = "test_map";
 constexpr int kCurriculumTableIterations = 50;  // the curriculum table sums these last iterations
-
-std::string Format(const char* format, double value) {
-  if (std::isnan(value)) return "-";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
-
-std::string Percent(double fraction) { return Format("%.0f%%", 100.0 * fraction); }
-
-std::string IntervalText(const eval::Interval& i) {
-  if (std::isnan(i.lower)) return "-";
-  return "[" + Percent(i.lower) + ", " + Percent(i.upper) + "]";
-}
-
-std::string CsvNumber(double value) { return std::isnan(value) ? "" : Format("%.6g", value); }
-
-// A name usable in file names.
-std::string Slug(const std::string& text) {
-  std::string out;
-  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
-  return out.empty() ? "_" : out;
-}
 
 std::string TerrainTitle(const std::string& type) {
   if (type == "stairs") return "Stairs";
@@ -273,12 +252,12 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
   eval::Table& t = report.table;
   t.caption = TableCaption(type);
   t.label = "tab:" + Slug(type);
-  t.header = {"Policy", "Terr. Type",   "Terr. Difficulty",   "Vel. (m/s)", "C.R.",        "95% CI",
-              "n",      "C.R. (paper)", "time to finish (s)", "falls",      "distance (m)"};
+  t.header = {"Policy", "Terr. Type",  "Terr. Difficulty", "Vel. (m/s)",         "C.R.",
+              "95% CI", "n",           "C.R. (paper)",     "time to finish (s)", "falls",
+              "stuck",  "left course", "distance (m)"};
   using eval::Align;
-  t.align = {Align::kLeft,  Align::kLeft,  Align::kRight, Align::kRight,
-             Align::kRight, Align::kRight, Align::kRight, Align::kRight,
-             Align::kRight, Align::kRight, Align::kRight};
+  t.align.assign(t.header.size(), Align::kRight);
+  t.align[0] = t.align[1] = Align::kLeft;
   struct Row {
     double velocity, scale;
     int rank;
@@ -328,13 +307,14 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
     const std::string difficulty = std::isnan(row.scale) ? "-" : Percent(row.scale);
     if (!row.cell) {
       t.AddRow({row.label, TerrainTitle(type), difficulty, Format("%.2f", row.velocity), "not run",
-                "-", "0", reported, "-", "-", "-"});
+                "-", "0", reported, "-", "-", "-", "-", "-"});
       continue;
     }
     const Cell& c = *row.cell;
     t.AddRow({row.label, TerrainTitle(type), difficulty, Format("%.2f", row.velocity),
               Percent(c.completion_rate()), IntervalText(c.interval), std::to_string(c.trials()),
               reported, Format("%.1f", c.mean_time_to_finish_s), std::to_string(c.falls),
+              std::to_string(c.stuck), std::to_string(c.left_course),
               Format("%.2f", c.mean_distance_m)});
     const std::string group = GroupLabel(row.scale, row.velocity);
     auto g = std::find(report.groups.begin(), report.groups.end(), group);
@@ -345,6 +325,11 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
          row.reported ? row.reported->completion_rate : std::numeric_limits<double>::quiet_NaN()});
   }
   return report;
+}
+
+// The test-map courses of a cell: "held-out" (mixed difficulties) or "band 50 %".
+std::string BandLabel(double scale) {
+  return std::isnan(scale) ? "held-out" : "band " + Percent(scale);
 }
 
 // Share of the samples on each terrain family during which each expert drove the legs.
@@ -379,13 +364,21 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
   eval::Table& t = report.table;
   t.caption = TableCaption(kTestMap);
   t.label = "tab:test_map";
-  t.header = {
-      "Policy", "Vel. (m/s)",       "success rate",           "95% CI",
-      "n",      "time to goal (s)", "mean |v_x error| (m/s)", "mean |yaw rate error| (rad/s)",
-      "falls",  "distance (m)"};
+  t.header = {"Policy",
+              "courses",
+              "Vel. (m/s)",
+              "success rate",
+              "95% CI",
+              "n",
+              "time to goal (s)",
+              "mean |v_x error| (m/s)",
+              "mean |yaw rate error| (rad/s)",
+              "falls",
+              "stuck",
+              "distance (m)"};
   using eval::Align;
   t.align.assign(t.header.size(), Align::kRight);
-  t.align[0] = Align::kLeft;
+  t.align[0] = t.align[1] = Align::kLeft;
   const auto& families = e.rollouts.terrain_family_names;
   for (const auto& family : families) {
     t.header.push_back("experts on " + family);
@@ -396,7 +389,12 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
   std::vector<const Cell*> rows;
   for (const Cell& c : cells)
     if (c.terrain_type == kTestMap) rows.push_back(&c);
+  // Held-out courses first, then the bands by difficulty; within each, by speed, then policy.
+  const auto band_rank = [](const Cell* c) {
+    return std::isnan(c->difficulty_scale) ? -1.0 : c->difficulty_scale;
+  };
   std::stable_sort(rows.begin(), rows.end(), [&](const Cell* a, const Cell* b) {
+    if (band_rank(a) != band_rank(b)) return band_rank(a) < band_rank(b);
     if (a->velocity_mps != b->velocity_mps) return a->velocity_mps < b->velocity_mps;
     return PolicyRank(paper, e.policies[static_cast<size_t>(a->policy)].label, a->policy) <
            PolicyRank(paper, e.policies[static_cast<size_t>(b->policy)].label, b->policy);
@@ -404,6 +402,7 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
   for (const Cell* c : rows) {
     const EvalPolicy& p = e.policies[static_cast<size_t>(c->policy)];
     std::vector<std::string> cellsText = {p.label,
+                                          BandLabel(c->difficulty_scale),
                                           Format("%.2f", c->velocity_mps),
                                           Percent(c->completion_rate()),
                                           IntervalText(c->interval),
@@ -412,12 +411,14 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
                                           Format("%.3f", c->mean_abs_vx_error_mps),
                                           Format("%.3f", c->mean_abs_yaw_rate_error_rad_per_s),
                                           std::to_string(c->falls),
+                                          std::to_string(c->stuck),
                                           Format("%.2f", c->mean_distance_m)};
     for (size_t f = 0; f < families.size(); ++f)
       cellsText.push_back(ExpertShares(e, *c, static_cast<int>(f)));
     cellsText.push_back("not reported");
     t.AddRow(std::move(cellsText));
-    const std::string group = Format("%.2f", c->velocity_mps) + " m/s";
+    const std::string group =
+        BandLabel(c->difficulty_scale) + ", " + Format("%.2f", c->velocity_mps) + " m/s";
     auto g = std::find(report.groups.begin(), report.groups.end(), group);
     if (g == report.groups.end()) g = report.groups.insert(report.groups.end(), group);
     auto s = std::find(report.series.begin(), report.series.end(), p.label);
@@ -446,6 +447,8 @@ eval::Table RawCells(const Evaluation& e, const std::vector<Cell>& cells,
               "wilson_upper",
               "paper_completion_rate",
               "falls",
+              "stuck",
+              "left_course",
               "mean_time_to_finish_s",
               "mean_distance_m",
               "mean_abs_vx_error_mps",
@@ -458,9 +461,9 @@ eval::Table RawCells(const Evaluation& e, const std::vector<Cell>& cells,
               CsvNumber(c.velocity_mps), std::to_string(c.trials()), std::to_string(c.successes),
               CsvNumber(c.completion_rate()), CsvNumber(c.interval.lower),
               CsvNumber(c.interval.upper), reported ? CsvNumber(reported->completion_rate) : "",
-              std::to_string(c.falls), CsvNumber(c.mean_time_to_finish_s),
-              CsvNumber(c.mean_distance_m), CsvNumber(c.mean_abs_vx_error_mps),
-              CsvNumber(c.mean_abs_yaw_rate_error_rad_per_s)});
+              std::to_string(c.falls), std::to_string(c.stuck), std::to_string(c.left_course),
+              CsvNumber(c.mean_time_to_finish_s), CsvNumber(c.mean_distance_m),
+              CsvNumber(c.mean_abs_vx_error_mps), CsvNumber(c.mean_abs_yaw_rate_error_rad_per_s)});
   }
   return t;
 }
@@ -515,6 +518,60 @@ std::vector<TrackingFigure> PlanTrackingFigures(const Evaluation& e,
 
 std::string Code(const std::string& text) { return "`" + text + "`"; }
 
+// Paired comparisons (the first row policy against each other one; the first test-map policy
+// against each other one) and which test-map bands can tell policies apart.
+std::string PairedSection(const Evaluation& e, const std::vector<Cell>& cells) {
+  std::vector<int> row_policies, map_policies;
+  for (const Cell& c : cells) {
+    auto& list = c.terrain_type == kTestMap ? map_policies : row_policies;
+    if (std::find(list.begin(), list.end(), c.policy) == list.end()) list.push_back(c.policy);
+  }
+  std::vector<PairedComparison> rows, map;
+  for (size_t b = 1; b < row_policies.size(); ++b)
+    for (auto& c : ComparePolicies(e, cells, row_policies[0], row_policies[b], false))
+      rows.push_back(c);
+  for (size_t b = 1; b < map_policies.size(); ++b)
+    for (auto& c : ComparePolicies(e, cells, map_policies[0], map_policies[b], true))
+      map.push_back(c);
+  if (rows.empty() && map.empty()) return "";
+  std::ostringstream s;
+  s << "## Paired comparisons\n\nEvery policy runs the same trials: trial k of a cell has the "
+       "same terrain realization and start for all of them. \"A only\" counts the trials only "
+       "A finished, \"B only\" those only B finished; p is the exact two-sided sign test on "
+       "these discordant pairs (small p: the difference is unlikely under equal skill). "
+       "\"intervals\" says whether the two 95 % Wilson intervals are apart.\n\n";
+  if (!rows.empty())
+    s << "### Evaluation rows\n\n" << eval::ToMarkdown(PairedTable(e, rows)) << "\n";
+  if (!map.empty()) s << "### Test map\n\n" << eval::ToMarkdown(PairedTable(e, map)) << "\n";
+  // Bands (and the held-out courses) where every policy scored 0 % or 100 %.
+  std::vector<std::string> uninformative, informative;
+  for (const Cell& c : cells) {
+    if (c.terrain_type != kTestMap || c.policy != map_policies[0]) continue;
+    bool extreme = true;
+    for (const Cell& other : cells)
+      if (other.terrain_type == kTestMap &&
+          ((std::isnan(other.difficulty_scale) && std::isnan(c.difficulty_scale)) ||
+           other.difficulty_scale == c.difficulty_scale) &&
+          other.velocity_mps == c.velocity_mps && other.successes > 0 &&
+          other.successes < other.trials())
+        extreme = false;
+    (extreme ? uninformative : informative)
+        .push_back(BandLabel(c.difficulty_scale) + " at " + Format("%.2f", c.velocity_mps) +
+                   " m/s");
+  }
+  if (!uninformative.empty()) {
+    s << "Not informative (every policy finished all trials or none): ";
+    for (size_t i = 0; i < uninformative.size(); ++i) s << (i ? "; " : "") << uninformative[i];
+    s << ".\n\n";
+  }
+  if (!informative.empty()) {
+    s << "Informative (some policy finished some but not all trials): ";
+    for (size_t i = 0; i < informative.size(); ++i) s << (i ? "; " : "") << informative[i];
+    s << ".\n\n";
+  }
+  return s.str();
+}
+
 std::string Readme(const ReportOptions& options, const Evaluation& e,
                    const std::vector<Cell>& cells, const std::vector<TerrainReport>& reports,
                    const std::vector<TrackingFigure>& figures, const Inputs& inputs,
@@ -545,6 +602,7 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     const std::string stem = "table_" + Slug(r.type);
     s << "Also as [CSV](" << stem << ".csv) and [LaTeX](" << stem << ".tex).\n\n";
   }
+  s << PairedSection(e, cells);
   s << "Every cell with its raw numbers: [completion_rates.csv](completion_rates.csv).\n\n"
     << "## Figures\n\n### Completion rates\n\nBars: our completion rate; error bars: 95 % "
        "Wilson interval; diamonds: the paper's value.\n\n";

@@ -546,7 +546,7 @@ std::vector<double> HighLevelTrainer::RunIteration(
     for (size_t k = 0; k < groups_.size(); ++k) {
       Group& g = groups_[k];
       DecideDue(g, counts);
-      g.controller->ComputeActions(g.observations, g.actions);
+      g.controller->ComputeActions(*g.env, g.observations, g.actions);
       g.env->Step(g.actions, {g.observations, g.rewards, g.dones, g.time_outs});
       AfterStep(g, static_cast<int>(k), counts);
     }

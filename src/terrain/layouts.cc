@@ -1,6 +1,7 @@
 #include "terrain/layouts.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.h"
@@ -150,24 +151,54 @@ TerrainMap BuildEvalRows(const TerrainConfig& config) {
 
 TerrainMap BuildTestMap(const TerrainConfig& config) {
   const TestMapConfig& t = config.test_map;
-  std::vector<TileSpec> specs(static_cast<size_t>(t.num_sections) * t.num_maps);
-  for (int m = 0; m < t.num_maps; ++m) {
-    Rng layout = MakeRng(config.seed, "test_map_layout", static_cast<uint64_t>(m));
+  // Courses (columns): the held-out ones first, then band after band. Streams are keyed by the
+  // course's place in its own group, so adding bands leaves the held-out courses unchanged.
+  struct CourseSpec {
+    double band_scale;  // NaN for the held-out courses
+    int index;          // within its group
+  };
+  std::vector<CourseSpec> courses;
+  for (int m = 0; m < t.num_maps; ++m) courses.push_back({std::nan(""), m});
+  for (double s : t.bands.difficulty_scales)
+    for (int m = 0; m < t.bands.num_maps; ++m) courses.push_back({s, m});
+  const int num_cols = static_cast<int>(courses.size());
+  std::vector<TileSpec> specs(static_cast<size_t>(t.num_sections) * num_cols);
+  for (int j = 0; j < num_cols; ++j) {
+    const CourseSpec& c = courses[j];
+    const bool band = !std::isnan(c.band_scale);
+    const size_t band_index = band ? static_cast<size_t>(j - t.num_maps) / t.bands.num_maps : 0;
+    // Held-out course m: layout stream m, tile streams m * sections + k (as before bands existed).
+    // Band b, course m: its own purpose, and tile streams after every held-out tile.
+    Rng layout = band ? MakeRng(config.seed, "test_map_band_layout",
+                                band_index * t.bands.num_maps + static_cast<uint64_t>(c.index))
+                      : MakeRng(config.seed, "test_map_layout", static_cast<uint64_t>(c.index));
+    const uint64_t stream_base =
+        static_cast<uint64_t>(band ? t.num_maps + (j - t.num_maps) : c.index) * t.num_sections;
     for (int k = 0; k < t.num_sections; ++k) {
-      const std::string& family = DrawFamily(t.families, layout);
-      const double d = layout.Uniform(t.difficulty_range[0], t.difficulty_range[1]);
-      specs[static_cast<size_t>(k) * t.num_maps + m] = {
-          family, d, static_cast<uint64_t>(m) * t.num_sections + k};
+      const std::string& family =
+          DrawFamily(band && !t.bands.families.empty() ? t.bands.families : t.families, layout);
+      const double d =
+          band ? c.band_scale : layout.Uniform(t.difficulty_range[0], t.difficulty_range[1]);
+      specs[static_cast<size_t>(k) * num_cols + j] = {family, d, stream_base + k};
     }
   }
-  TerrainMap map = Compose(config, t.num_sections, t.num_maps, specs);
+  TerrainMap map = Compose(config, t.num_sections, num_cols, specs);
   map.layout = "test_map";
-  for (int m = 0; m < t.num_maps; ++m) {
-    Course c = MakeCourse(map, m, t.start_margin_m);
-    c.name = "test_map_" + std::to_string(m);
-    c.terrain_type = "test_map";
-    c.difficulty_scale = 1.0;
-    c.realization = m;
+  for (int j = 0; j < num_cols; ++j) {
+    const CourseSpec& spec = courses[j];
+    Course c = MakeCourse(map, j, t.start_margin_m);
+    if (std::isnan(spec.band_scale)) {
+      c.name = "test_map_" + std::to_string(spec.index);
+      c.terrain_type = "test_map";
+      c.difficulty_scale = 1.0;
+    } else {
+      std::ostringstream name;
+      name << "test_map_band_s" << spec.band_scale << "_r" << spec.index;
+      c.name = name.str();
+      c.terrain_type = "test_map_band";
+      c.difficulty_scale = spec.band_scale;
+    }
+    c.realization = spec.index;
     map.courses.push_back(c);
   }
   return map;

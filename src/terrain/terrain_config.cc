@@ -42,7 +42,10 @@ std::string TerrainConfig::Validate() const {
   if (raster.border_size_m < test_map.start_margin_m + 1.0)
     return "raster.border_size_m: expected at least test_map.start_margin_m + 1 m of flat ground "
            "before the start";
-  return CheckShares(test_map.families, "test_map.families", false);
+  if (const std::string e = CheckShares(test_map.families, "test_map.families", false); !e.empty())
+    return e;
+  if (test_map.bands.families.empty()) return "";
+  return CheckShares(test_map.bands.families, "test_map.bands.families", false);
 }
 
 }  // namespace mtac::terrain

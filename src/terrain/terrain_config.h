@@ -83,8 +83,24 @@ struct EvalRowsConfig {
   }
 };
 
+// Difficulty bands of the test map: for each scale s, num_maps more courses whose sections all
+// have difficulty s, families drawn from `families` by weight; course terrain_type
+// "test_map_band", difficulty_scale s.
+struct TestMapBandsConfig {
+  std::vector<double> difficulty_scales;
+  int num_maps = 24;
+  std::vector<FamilyShare> families;  // empty: test_map.families
+  template <class V>
+  void Visit(V& v) {
+    v("difficulty_scales", difficulty_scales, Check::Range(0.0, 1.0));
+    v("num_maps", num_maps, Check::Positive());
+    v("families", families);
+  }
+};
+
 // Layout (d): num_maps courses, each of num_sections tiles with families drawn by weight and
 // difficulties uniform in difficulty_range; start before the first section, goal after the last.
+// Optional difficulty bands add courses of one difficulty each.
 struct TestMapConfig {
   int num_maps = 4;
   int num_sections = 6;
@@ -92,6 +108,7 @@ struct TestMapConfig {
       {"bumps", 1.0}, {"stairs_pyramid", 0.5}, {"stairs_pit", 0.5}, {"discrete_obstacles", 1.0}};
   std::array<double, 2> difficulty_range = {0.2, 0.8};
   double start_margin_m = 2.0;
+  TestMapBandsConfig bands;
   template <class V>
   void Visit(V& v) {
     v("num_maps", num_maps, Check::Positive());
@@ -99,6 +116,7 @@ struct TestMapConfig {
     v("families", families);
     v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0));
     v("start_margin_m", start_margin_m, Check::Positive());
+    v("bands", bands);
   }
 };
 

@@ -2,6 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 #include "eval/trial_judge.h"
 
 namespace mtac::eval {
@@ -75,4 +79,36 @@ TEST_CASE("a robot standing still times out at exactly the limit") {
 }
 
 }  // namespace
+}  // namespace mtac::eval
+
+namespace mtac::eval {
+
+TEST_CASE("a robot that stops making headway for the stated time is stuck, not timed out") {
+  const StuckRule rule{/*window_s=*/2.0, /*progress_m=*/0.5};
+  // Walks 1 m/s for 3 s (to x = 3 m), then stands; progress last counted at x = 3.0 (step 150,
+  // 3.0 m >= 2.5 + 0.5), so it is stuck 2 s (100 steps) later, at step 250.
+  TrialJudge stands(kCourse, 1000, kDt, rule);
+  for (long step = 1; step <= 1000 && !stands.decided(); ++step)
+    stands.Update(std::min(step * kDt, 3.0), 0.0, false, false);
+  REQUIRE(stands.outcome() == TrialOutcome::kStuck);
+  CHECK(stands.steps() == 250);
+  CHECK(stands.distance_m() == Approx(3.0));
+  CHECK(std::string(OutcomeName(TrialOutcome::kStuck)) == "stuck");
+  // Creeping at 0.3 m/s gains 0.5 m every 1.67 s, inside the window: never stuck, it finishes.
+  TrialJudge creeps(kCourse, 5000, kDt, rule);
+  for (long step = 1; step <= 5000 && !creeps.decided(); ++step)
+    creeps.Update(0.3 * step * kDt, 0.0, false, false);
+  CHECK(creeps.outcome() == TrialOutcome::kFinished);
+  // Rocking back and forth by 1 m around x = 1 m makes no progress past its best.
+  TrialJudge rocks(kCourse, 5000, kDt, rule);
+  for (long step = 1; step <= 5000 && !rocks.decided(); ++step)
+    rocks.Update(1.0 + 0.5 * std::sin(step * kDt), 0.0, false, false);
+  CHECK(rocks.outcome() == TrialOutcome::kStuck);
+  // Without the rule (window 0) the same robot times out at the limit.
+  TrialJudge no_rule(kCourse, 1000, kDt);
+  for (long step = 1; step <= 1000 && !no_rule.decided(); ++step)
+    no_rule.Update(std::min(step * kDt, 3.0), 0.0, false, false);
+  CHECK(no_rule.outcome() == TrialOutcome::kTimedOut);
+}
+
 }  // namespace mtac::eval

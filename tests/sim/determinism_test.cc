@@ -22,7 +22,9 @@ terrain::Heightfield Stairs() {
 }
 
 // Runs 6 robots with per-robot random actions, frictions and masses; returns all q and u.
-std::vector<double> Run(int threads, const terrain::Heightfield& field) {
+// `inactive_at[i]` >= 0: robot i is made inactive before that step (never, when -1).
+std::vector<double> Run(int threads, const terrain::Heightfield& field,
+                        const std::vector<int>& inactive_at = std::vector<int>(6, -1)) {
   const auto model = test::AnymalModel();
   RobotBatch batch(model, &field, 6, threads);
   for (int i = 0; i < 6; ++i) {
@@ -36,6 +38,8 @@ std::vector<double> Run(int threads, const terrain::Heightfield& field) {
   }
   std::vector<double> action(12);
   for (int step = 0; step < 25; ++step) {
+    for (int i = 0; i < 6; ++i)
+      if (inactive_at[i] == step) batch.SetActive(i, false);
     for (int i = 0; i < 6; ++i) {
       Rng rng = MakeRng(7, "sim-actions", step * 6 + i);
       for (double& a : action) a = rng.Uniform(-1, 1);
@@ -58,6 +62,25 @@ TEST_CASE("1 and 2 threads give bit-identical trajectories", "[sim]") {
     for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
     for (double v : one) REQUIRE(std::isfinite(v));
   }
+}
+
+TEST_CASE("inactive robots stay frozen; the others run as in a full batch on any thread count",
+          "[sim]") {
+  const auto field = Stairs();
+  const std::vector<double> full = Run(1, field);
+  // Robots 0, 1 and 2 (all of worker 0's chunk with 2 threads) stop early; 5 stops late.
+  const std::vector<int> stops = {3, 0, 10, -1, -1, 20};
+  const std::vector<double> one = Run(1, field, stops), three = Run(3, field, stops);
+  REQUIRE(one == three);
+  const size_t per_robot = full.size() / 6;
+  for (int i : {3, 4})  // never stopped: the same trajectory as in the full batch
+    for (size_t k = 0; k < per_robot; ++k)
+      REQUIRE(one[i * per_robot + k] == full[i * per_robot + k]);
+  // A robot stopped at step s holds the state it had after s steps: rerun with that many steps.
+  const std::vector<double> never = Run(1, field, std::vector<int>(6, 0));
+  const size_t q_and_u = per_robot;
+  for (size_t k = 0; k < q_and_u; ++k) CHECK(one[1 * per_robot + k] == never[1 * per_robot + k]);
+  CHECK(one[0] != full[0]);  // robot 0 stopped after 3 of 25 steps
 }
 
 TEST_CASE("reset restores the exact initial state and replays identically", "[sim]") {

@@ -64,17 +64,13 @@ struct TrialSpec {
 
 // stairs: the expert (MTAC) 2 trials at 50 % and 3 at 100 %, the generalist 2 at 100 %; test map:
 // the generalist 2 trials, MTAC with experts 2 trials. 5 rollout samples per trial.
-const std::vector<TrialSpec> kTrials = {{0, "stairs", 0.5, 0.75, 0, true, "finished"},
-                                        {0, "stairs", 0.5, 0.75, 1, true, "finished"},
-                                        {0, "stairs", 1.0, 0.75, 0, true, "finished"},
-                                        {0, "stairs", 1.0, 0.75, 1, false, "fell"},
-                                        {0, "stairs", 1.0, 0.75, 2, true, "finished"},
-                                        {1, "stairs", 1.0, 0.75, 0, false, "fell"},
-                                        {1, "stairs", 1.0, 0.75, 1, false, "timed_out"},
-                                        {1, "test_map", kNaN, 1.0, 0, true, "finished"},
-                                        {1, "test_map", kNaN, 1.0, 1, false, "fell"},
-                                        {2, "test_map", kNaN, 1.0, 0, true, "finished"},
-                                        {2, "test_map", kNaN, 1.0, 1, true, "finished"}};
+const std::vector<TrialSpec> kTrials = {
+    {0, "stairs", 0.5, 0.75, 0, true, "finished"},  {0, "stairs", 0.5, 0.75, 1, true, "finished"},
+    {0, "stairs", 1.0, 0.75, 0, true, "finished"},  {0, "stairs", 1.0, 0.75, 1, false, "fell"},
+    {0, "stairs", 1.0, 0.75, 2, true, "finished"},  {1, "stairs", 1.0, 0.75, 0, false, "fell"},
+    {1, "stairs", 1.0, 0.75, 1, false, "stuck"},    {1, "test_map", kNaN, 1.0, 0, true, "finished"},
+    {1, "test_map", kNaN, 1.0, 1, false, "fell"},   {2, "test_map", kNaN, 1.0, 0, true, "finished"},
+    {2, "test_map", kNaN, 1.0, 1, true, "finished"}};
 constexpr int kSamples = 5;
 
 struct FileOptions {
@@ -254,14 +250,17 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
       rows.push_back(line);
   REQUIRE(rows.size() == 8);  // Table I has 8 rows
   CHECK(rows[0] ==
-        "| MTAC | Stairs | 50% | 0.75 | 100% | [34%, 100%] | 2 | 100% | 10.5 | 0 | 8.00 |");
-  CHECK(rows[1] == "| Generalized PPO | Stairs | 50% | 0.75 | not run | - | 0 | 50% | - | - | - |");
+        "| MTAC | Stairs | 50% | 0.75 | 100% | [34%, 100%] | 2 | 100% | 10.5 | 0 | 0 | 0 | 8.00 |");
+  CHECK(rows[1] ==
+        "| Generalized PPO | Stairs | 50% | 0.75 | not run | - | 0 | 50% | - | - | - | - | - |");
   CHECK(rows[2] ==
-        "| MTAC | Stairs | 100% | 0.75 | 67% | [21%, 94%] | 3 | 100% | 11.0 | 1 | 6.33 |");
-  CHECK(rows[3] ==
-        "| Generalized PPO | Stairs | 100% | 0.75 | 0% | [0%, 66%] | 2 | 30% | - | 1 | 3.00 |");
+        "| MTAC | Stairs | 100% | 0.75 | 67% | [21%, 94%] | 3 | 100% | 11.0 | 1 | 0 | 0 | 6.33 |");
+  CHECK(
+      rows[3] ==
+      "| Generalized PPO | Stairs | 100% | 0.75 | 0% | [0%, 66%] | 2 | 30% | - | 1 | 1 | 0 | 3.00 "
+      "|");
   CHECK(rows[7] ==
-        "| Generalized PPO | Stairs | 100% | 1.75 | not run | - | 0 | 13% | - | - | - |");
+        "| Generalized PPO | Stairs | 100% | 1.75 | not run | - | 0 | 13% | - | - | - | - | - |");
 
   // The CSV holds the same cells as the Markdown.
   const eval::Table csv = eval::ParseCsv(testing::ReadText(o.out / "table_stairs.csv"), "csv");
@@ -275,11 +274,11 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
 
   // Test map: per policy, with the experts' shares of time per terrain family.
   const std::string map = testing::ReadText(o.out / "table_test_map.md");
-  CHECK(map.find("| Generalized PPO | 1.00 | 50% | [9%, 91%] | 2 | 10.0 | 0.100 | 0.200 | 1 | "
-                 "5.50 | - | - | not reported |") != std::string::npos);
-  CHECK(map.find("| MTAC (integrated) | 1.00 | 100% | [34%, 100%] | 2 | 10.5 | 0.100 | 0.200 | 0 "
-                 "| 8.00 | stairs 100%, bumpy 0%, steps 0% | stairs 50%, bumpy 50%, steps 0% | "
-                 "not reported |") != std::string::npos);
+  CHECK(map.find("| Generalized PPO | held-out | 1.00 | 50% | [9%, 91%] | 2 | 10.0 | 0.100 | "
+                 "0.200 | 1 | 0 | 5.50 | - | - | not reported |") != std::string::npos);
+  CHECK(map.find("| MTAC (integrated) | held-out | 1.00 | 100% | [34%, 100%] | 2 | 10.5 | 0.100 | "
+                 "0.200 | 0 | 0 | 8.00 | stairs 100%, bumpy 0%, steps 0% | stairs 50%, bumpy 50%, "
+                 "steps 0% | not reported |") != std::string::npos);
 
   // Raw numbers per cell.
   const eval::Table raw = eval::ParseCsv(testing::ReadText(o.out / "completion_rates.csv"), "raw");
@@ -298,6 +297,13 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
   CHECK(tables < figures);
   CHECK(figures < how);
   CHECK(readme.find(rows[2]) != std::string::npos);
+  // Paired comparisons: trial 0 only MTAC finished, trial 1 neither; trial 2 has no pair.
+  CHECK(readme.find("| stairs | 100% | 0.75 | MTAC | Generalized PPO | 2 / 3 | 0 / 2 | 2 | 1 | 0 | "
+                    "1 | tie (intervals overlap) |") != std::string::npos);
+  CHECK(readme.find("| test map | held-out | 1.00 | Generalized PPO | MTAC (integrated) | 1 / 2 | "
+                    "2 / 2 | 2 | 0 | 1 | 1 | tie (intervals overlap) |") != std::string::npos);
+  CHECK(readme.find("Informative (some policy finished some but not all trials): held-out at "
+                    "1.00 m/s.") != std::string::npos);
   CHECK(readme.find(
             "![Stair pyramid completion rates (the paper's Table I)](completion_stairs.png)") !=
         std::string::npos);

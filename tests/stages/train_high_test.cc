@@ -161,7 +161,7 @@ TEST_CASE("The controller holds the chosen expert for exactly d control steps, t
       CHECK(controller.decision(0).expert == 1);
       CHECK(controller.decision(1).expert == 0);
     }
-    controller.ComputeActions(obs, actions);
+    controller.ComputeActions(*plane.env, obs, actions);
     // argmax: robot 0's joint actions are expert b's, robot 1's expert a's, exactly.
     b.Act(obs.data(), 1, expected.data());
     CHECK(std::vector<float>(actions.begin(), actions.begin() + 12) == expected);
@@ -171,6 +171,29 @@ TEST_CASE("The controller holds the chosen expert for exactly d control steps, t
     plane.env->Step(actions, {obs, rewards, dones, time_outs});
   }
   CHECK(decisions == 3);
+}
+
+TEST_CASE("An inactive robot is skipped: no decision, no expert run, its action row untouched",
+          "[stages][train_high][controller]") {
+  auto experts = std::make_shared<const ExpertSet>(LoadExperts({Experts().a, Experts().b}));
+  PlaneEnv plane(*experts, 3);
+  MtacController controller(experts, mtac::hrl::ControllerConfig{}, 3, 0.02);
+  std::vector<float> obs(3 * 48), actions(3 * 12, 7.0f), expected(12);
+  plane.env->SetActive(1, false);
+  plane.env->GetObservations(obs);
+  REQUIRE(controller.FindDueRobots(*plane.env, obs) == std::vector<int>{0, 2});
+  const float prefer_b[] = {0.2f, 0.9f, 0.0f};
+  controller.Decide(0, prefer_b);
+  controller.Decide(2, prefer_b);
+  controller.ComputeActions(*plane.env, obs, actions);
+  for (int k = 12; k < 24; ++k) REQUIRE(actions[k] == 7.0f);
+  CHECK(controller.clock(1).due());
+  // Robots 0 and 2 got expert b's actions, exactly, though expert b ran on two rows only.
+  PolicyInference b(*experts->policies[1].model, 1);
+  for (int i : {0, 2}) {
+    b.Act(obs.data() + i * 48, 1, expected.data());
+    CHECK(std::vector<float>(actions.begin() + i * 12, actions.begin() + (i + 1) * 12) == expected);
+  }
 }
 
 TEST_CASE("blend with one-hot weights equals that expert", "[stages][train_high][controller]") {
@@ -185,7 +208,7 @@ TEST_CASE("blend with one-hot weights equals that expert", "[stages][train_high]
   const float one_hot_b[] = {-100.0f, 100.0f, 0.0f};  // softmax weights exactly (0, 1)
   controller.Decide(0, one_hot_b);
   CHECK(controller.decision(0).weights == std::vector<float>{0.0f, 1.0f});
-  controller.ComputeActions(obs, actions);
+  controller.ComputeActions(*plane.env, obs, actions);
   PolicyInference(*experts->policies[1].model, 1).Act(obs.data(), 1, expected.data());
   CHECK(actions == expected);
 }

@@ -143,6 +143,46 @@ TEST_CASE("Test maps draw families and difficulties within range, reproducibly",
   CHECK(a.courses[1].finish_x_m == 32.0);
 }
 
+TEST_CASE(
+    "Test-map bands add courses of one difficulty and leave the held-out courses as they were",
+    "[terrain][test_map]") {
+  const std::string base =
+      "layout: test_map\nraster: {border_size_m: 5}\ntest_map: {num_maps: 2, num_sections: 3, "
+      "difficulty_range: [0.3, 0.6]";
+  const TerrainMap plain = BuildTerrain(Config(base + "}\n"));
+  const TerrainMap banded = BuildTerrain(
+      Config(base + ", bands: {difficulty_scales: [0.25, 0.75], num_maps: 3, families: [{family: "
+                    "rough_slope, proportion: 1}]}}\n"));
+  REQUIRE(banded.courses.size() == 2 + 2 * 3);
+  REQUIRE(banded.num_cols == 8);
+  for (int j = 0; j < 8; ++j) {
+    const Course& c = banded.courses[j];
+    const bool band = j >= 2;
+    CHECK(c.terrain_type == (band ? "test_map_band" : "test_map"));
+    if (band) CHECK(c.difficulty_scale == (j < 5 ? 0.25 : 0.75));
+    CHECK(c.realization == (band ? (j - 2) % 3 : j));
+    for (int k = 0; k < 3; ++k) {
+      const Tile& t = banded.tiles[k * 8 + j];
+      if (band) {
+        CHECK(t.difficulty == c.difficulty_scale);
+        CHECK(t.family == "rough_slope");
+      } else {
+        CHECK(t.difficulty == plain.tiles[k * 2 + j].difficulty);
+        CHECK(t.family == plain.tiles[k * 2 + j].family);
+      }
+    }
+  }
+  CHECK(banded.courses[3].name == "test_map_band_s0.25_r1");
+  // The held-out courses' ground is the same height by height (the first 2 tiles across, and the
+  // border before them).
+  const Heightfield& a = plain.heightfield;
+  const Heightfield& b = banded.heightfield;
+  REQUIRE(a.nx == b.nx);
+  const int held_out_cells = static_cast<int>((5.0 + 2 * 8.0) / a.cell_size_m);
+  for (int ix = 0; ix < a.nx; ++ix)
+    for (int iy = 0; iy < held_out_cells; ++iy) REQUIRE(a.at(ix, iy) == b.at(ix, iy));
+}
+
 TEST_CASE("Cross-field config errors are reported", "[terrain][config]") {
   CHECK_THROWS_WITH(Config("curriculum: {families: [{family: bumps, proportion: 0.5}]}"),
                     "test.yaml: curriculum.families: expected proportions summing to 1, got 0.5");

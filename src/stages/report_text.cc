@@ -1,0 +1,31 @@
+#include "stages/report_text.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace mtac::stages {
+
+std::string Format(const char* format, double value) {
+  if (std::isnan(value)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+std::string Percent(double fraction) { return Format("%.0f%%", 100.0 * fraction); }
+
+std::string IntervalText(const eval::Interval& i) {
+  if (std::isnan(i.lower)) return "-";
+  return "[" + Percent(i.lower) + ", " + Percent(i.upper) + "]";
+}
+
+std::string CsvNumber(double value) { return std::isnan(value) ? "" : Format("%.6g", value); }
+
+std::string Slug(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
+  return out.empty() ? "_" : out;
+}
+
+}  // namespace mtac::stages
