@@ -23,6 +23,7 @@
 // those or of sections, and nested sections.
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -62,6 +63,18 @@ template <class T>
 struct IsArray : std::false_type {};
 template <class T, size_t N>
 struct IsArray<std::array<T, N>> : std::true_type {};
+
+// Whether `a == b` compiles for T all the way down (std::vector's operator== is declared for any
+// element type, so std::equality_comparable alone says yes for a vector of sections without one).
+template <class T>
+constexpr bool ComparableAllTheWay() {
+  if constexpr (IsVector<T>::value || IsArray<T>::value)
+    return ComparableAllTheWay<typename T::value_type>();
+  else
+    return std::equality_comparable<T>;
+}
+template <class T>
+inline constexpr bool kComparable = ComparableAllTheWay<T>();
 
 // What a node is, for "got ..." in error messages: the scalar text, "a list" or "a map".
 std::string DescribeNode(const YAML::Node& node);
@@ -173,7 +186,14 @@ class YamlWriter {
   explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
 
   template <class T>
-  void operator()(const char* key, const T& value, const Check& = {}) {
+  void operator()(const char* key, const T& value, const Check& check = {}) {
+    if constexpr (detail::kComparable<T>) {
+      if (check.omitted_at_default() && value == T{}) return;
+    } else {
+      if (check.omitted_at_default())
+        throw Error(std::string("config: ") + key +
+                    ": Check::OmittedAtDefault() needs a field type with operator==");
+    }
     out_ << YAML::Key << key << YAML::Value;
     Write(value);
   }

@@ -25,6 +25,12 @@ Check Check::Range(double lo, double hi) {
   return c;
 }
 
+Check Check::OmittedAtDefault() {
+  Check c;
+  c.omitted_at_default_ = true;
+  return c;
+}
+
 Check Check::OneOf(std::vector<std::string> allowed) {
   Check c;
   c.kind_ = Kind::kOneOf;

@@ -16,6 +16,10 @@ class Check {
   static Check NonNegative();                // >= 0
   static Check Range(double lo, double hi);  // lo <= x <= hi
   static Check OneOf(std::vector<std::string> allowed);
+  // A field added after artifacts were made from configs without it: written out (ToYaml, and so
+  // every fingerprint built from it) only when it differs from its default, so those artifacts
+  // stay up to date while the field keeps its default.
+  static Check OmittedAtDefault();
 
   // The adjective for error messages: "positive", "non-negative", "in [0, 1]", "" for none.
   std::string Describe() const;
@@ -23,6 +27,7 @@ class Check {
   bool Accepts(double value) const;
   bool Accepts(const std::string& value) const;
   const std::vector<std::string>& allowed() const { return allowed_; }
+  bool omitted_at_default() const { return omitted_at_default_; }
 
  private:
   enum class Kind { kNone, kPositive, kNonNegative, kRange, kOneOf };
@@ -30,6 +35,7 @@ class Check {
   double lo_ = 0.0;
   double hi_ = 0.0;
   std::vector<std::string> allowed_;
+  bool omitted_at_default_ = false;
 };
 
 }  // namespace mtac::config

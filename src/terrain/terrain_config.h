@@ -37,6 +37,7 @@ struct FamilyShare {
     v("family", family, Check::OneOf(FamilyNames()));
     v("proportion", proportion, Check::NonNegative());
   }
+  bool operator==(const FamilyShare&) const = default;
 };
 
 // Layout (a): num_rows x num_cols tiles, difficulty = row / num_rows, column j's family chosen by
@@ -96,6 +97,7 @@ struct TestMapBandsConfig {
     v("num_maps", num_maps, Check::Positive());
     v("families", families);
   }
+  bool operator==(const TestMapBandsConfig&) const = default;
 };
 
 // Layout (d): num_maps courses, each of num_sections tiles with families drawn by weight and
@@ -116,7 +118,7 @@ struct TestMapConfig {
     v("families", families);
     v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0));
     v("start_margin_m", start_margin_m, Check::Positive());
-    v("bands", bands);
+    v("bands", bands, Check::OmittedAtDefault());  // added 2026-12-17
   }
 };
 

@@ -138,3 +138,32 @@ TEST_CASE("The resolved config written as YAML reads back to the same config", "
   CHECK_FALSE(back.enabled);
   CHECK(back.layout == "eval_rows");
 }
+
+namespace {
+
+struct GrownSection {  // ExampleConfig's grid, after a later version added `margin_m`
+  int num_rows = 10;
+  double tile_length_m = 8.0;
+  std::vector<double> margin_m;
+  template <class V>
+  void Visit(V& v) {
+    v("num_rows", num_rows, Check::Positive());
+    v("tile_length_m", tile_length_m, Check::Positive());
+    v("margin_m", margin_m, Check::OmittedAtDefault());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("A field omitted at its default leaves the written config as it was before the field",
+          "[core][config]") {
+  GridSection before;
+  before.num_rows = 4;
+  auto after = mtac::config::LoadFromText<GrownSection>("num_rows: 4\n", "test.yaml");
+  CHECK(mtac::config::ToYaml(after) == mtac::config::ToYaml(before));
+  after = mtac::config::LoadFromText<GrownSection>("num_rows: 4\nmargin_m: [0.5]\n", "test.yaml");
+  const std::string yaml = mtac::config::ToYaml(after);
+  CHECK(yaml.find("margin_m: [0.5]") != std::string::npos);
+  CHECK(mtac::config::LoadFromText<GrownSection>(yaml, "again.yaml").margin_m ==
+        std::vector<double>{0.5});
+}
