@@ -30,5 +30,9 @@ test_map:
   # num_trials_per_band keeps its default (24) so that profiles can change it.
 trial:
   lookahead_m: 4.0        # steer toward the centre line 4 m ahead (a blind robot drifts otherwise)
+  # The operator's heading gain (yaw-rate command = clip(1.5 x heading error, +-1 rad/s); the
+  # policies' own is 0.5): chosen among 0.5, 1.0, 1.5 by the mean lateral offset on validation
+  # rows of another terrain seed, not on these rows (docs/findings.md, experiments/diagnosis).
+  heading_gain: 1.5
   start_jitter_y_m: 0.25
   rollout_stride_steps: 2

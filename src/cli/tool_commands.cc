@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bench/controller_bench.h"
 #include "bench/nn_bench.h"
 #include "bench/sim_bench.h"
 #include "sim/math_environment.h"
@@ -64,6 +65,22 @@ void AddBenchCommand(CLI::App& app) {
   nn->add_flag("--json", nn_options->json, "Print JSON");
   nn->callback([nn_options] {
     if (const int status = bench::RunNnBench(*nn_options); status != 0) std::exit(status);
+  });
+
+  auto controller_options = std::make_shared<bench::ControllerBenchOptions>();
+  CLI::App* controller = bench->add_subcommand(
+      "controller",
+      "MTAC controller: expert inference per control step, one expert per robot against all");
+  controller->add_option("--experts", controller_options->experts, "The three expert files")
+      ->delimiter(',');
+  controller->add_option("--robots", controller_options->num_robots, "Robots")
+      ->check(CLI::PositiveNumber);
+  controller->add_option("--steps", controller_options->num_steps, "Timed control steps")
+      ->check(CLI::PositiveNumber);
+  controller->add_flag("--json", controller_options->json, "Print JSON");
+  controller->callback([controller_options] {
+    if (const int status = bench::RunControllerBench(*controller_options); status != 0)
+      std::exit(status);
   });
 }
 
