@@ -187,12 +187,13 @@ class YamlWriter {
 
   template <class T>
   void operator()(const char* key, const T& value, const Check& check = {}) {
-    if constexpr (detail::kComparable<T>) {
+    // A section's default is T{} (its in-class initializers); a scalar's is not known here.
+    if constexpr (Section<T> && detail::kComparable<T>) {
       if (check.omitted_at_default() && value == T{}) return;
     } else {
       if (check.omitted_at_default())
         throw Error(std::string("config: ") + key +
-                    ": Check::OmittedAtDefault() needs a field type with operator==");
+                    ": Check::OmittedAtDefault() needs a section with operator==");
     }
     out_ << YAML::Key << key << YAML::Value;
     Write(value);

@@ -16,9 +16,10 @@ class Check {
   static Check NonNegative();                // >= 0
   static Check Range(double lo, double hi);  // lo <= x <= hi
   static Check OneOf(std::vector<std::string> allowed);
-  // A field added after artifacts were made from configs without it: written out (ToYaml, and so
-  // every fingerprint built from it) only when it differs from its default, so those artifacts
-  // stay up to date while the field keeps its default.
+  // A section added after artifacts were made from configs without it: written out (ToYaml, and
+  // so every fingerprint built from it) only when it differs from its default, so those
+  // artifacts stay up to date while it keeps its default. For sections with operator== only
+  // (their default is T{}); new scalar keys go into such a section.
   static Check OmittedAtDefault();
 
   // The adjective for error messages: "positive", "non-negative", "in [0, 1]", "" for none.

@@ -20,8 +20,21 @@ struct ControllerConfig {
   std::string selector = "argmax";
   // "paper": v_GB_B, w_GB_B, g_B, command, joint positions, joint velocities (36 values, taken
   // from the experts' own scaled observation); "compact_15": v_GB_B, w_GB_B, g_B, command and a
-  // one-hot of the previously active expert (15 values with three experts; the paper's "R^15").
+  // one-hot of the previously active expert (15 values with three experts; the paper's "R^15");
+  // "paper_history": "paper" plus the joint positions and velocities of earlier control steps,
+  // every history.interval_s over the last history.duration_s (5 x 24 more values by default), so
+  // that the decision sees how the legs moved, not only where they are.
   std::string observation = "paper";
+  struct History {            // "paper_history" only
+    double duration_s = 0.5;  // how far back
+    double interval_s = 0.1;  // between two rows
+    template <class V>
+    void Visit(V& v) {
+      v("duration_s", duration_s, config::Check::Positive());
+      v("interval_s", interval_s, config::Check::Positive());
+    }
+    bool operator==(const History&) const = default;
+  } history;
   // Ablation: add terrain height samples around the base (a grid of height_grid_x x
   // height_grid_y points, height_spacing_m apart, starting at the base and extending forward in
   // the heading frame), clip(z_base - 0.5 - h, -1, 1) * 5 as legged_gym's height measurements.
@@ -40,7 +53,9 @@ struct ControllerConfig {
   void Visit(V& v) {
     using config::Check;
     v("selector", selector, Check::OneOf({"argmax", "blend", "categorical"}));
-    v("observation", observation, Check::OneOf({"paper", "compact_15"}));
+    v("observation", observation, Check::OneOf({"paper", "compact_15", "paper_history"}));
+    // Added 2026-12-17; written out only when changed, so older controllers stay up to date.
+    v("history", history, Check::OmittedAtDefault());
     v("height_samples", height_samples);
     v("height_grid_x", height_grid_x, Check::Positive());
     v("height_grid_y", height_grid_y, Check::Positive());
@@ -52,6 +67,8 @@ struct ControllerConfig {
   // Empty when consistent, else the problem (key and reason).
   std::string Validate() const {
     if (d_max_s < d_min_s) return "controller.d_max_s: must be >= controller.d_min_s";
+    if (history.duration_s < history.interval_s)
+      return "controller.history.duration_s: expected at least controller.history.interval_s";
     return "";
   }
 };

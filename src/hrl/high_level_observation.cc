@@ -11,27 +11,41 @@ constexpr int kBaseValues = 12;  // v_GB_B, w_GB_B, g_B, command
 }
 
 HighLevelObservation::HighLevelObservation(const ControllerConfig& config, int num_dofs,
-                                           int low_observation_size, int num_experts)
+                                           int low_observation_size, int num_experts, double dt_s)
     : config_(config), num_dofs_(num_dofs), num_experts_(num_experts) {
   ThrowUnless(low_observation_size >= kBaseValues + 2 * num_dofs,
               "high-level observation: the experts' observation has " +
                   std::to_string(low_observation_size) + " values, fewer than 12 + 2 x " +
                   std::to_string(num_dofs));
-  size_ = kBaseValues + (config.observation == "paper" ? 2 * num_dofs : num_experts);
+  size_ = kBaseValues + (config.observation == "compact_15" ? num_experts : 2 * num_dofs);
+  if (config.observation == "paper_history") {
+    num_history_samples_ =
+        std::max(1, static_cast<int>(std::lround(config.history.duration_s / config.history.interval_s)));
+    history_interval_steps_ =
+        std::max(1, static_cast<int>(std::lround(config.history.interval_s / dt_s)));
+    size_ += num_history_samples_ * 2 * num_dofs;
+  }
   if (config.height_samples) num_height_samples_ = config.height_grid_x * config.height_grid_y;
   size_ += num_height_samples_;
 }
 
-void HighLevelObservation::Build(std::span<const float> low, int previous_expert,
-                                 const Eigen::Vector3d& p_GB_G, double yaw_rad,
+void HighLevelObservation::Build(std::span<const float> low, std::span<const float> history,
+                                 int previous_expert, const Eigen::Vector3d& p_GB_G, double yaw_rad,
                                  const terrain::Heightfield* heightfield,
                                  std::span<float> out) const {
   int n = 0;
   for (int j = 0; j < kBaseValues; ++j) out[n++] = low[j];
-  if (config_.observation == "paper") {
-    for (int j = 0; j < 2 * num_dofs_; ++j) out[n++] = low[kBaseValues + j];
-  } else {
+  if (config_.observation == "compact_15") {
     for (int k = 0; k < num_experts_; ++k) out[n++] = k == previous_expert ? 1.0f : 0.0f;
+  } else {
+    for (int j = 0; j < 2 * num_dofs_; ++j) out[n++] = low[kBaseValues + j];
+  }
+  if (num_history_samples_ > 0) {
+    const size_t values = static_cast<size_t>(num_history_samples_) * 2 * num_dofs_;
+    ThrowUnless(history.size() == values, "high-level observation: expected " +
+                                              std::to_string(values) + " history values, got " +
+                                              std::to_string(history.size()));
+    for (float v : history) out[n++] = v;
   }
   if (num_height_samples_ > 0) {
     const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);

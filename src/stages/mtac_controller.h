@@ -72,6 +72,12 @@ class MtacController {
   int previous_expert(int i) const { return previous_expert_[i]; }
   void set_previous_expert(int i, int expert) { previous_expert_[i] = expert; }
 
+  // The joint-row history of the "paper_history" observation (empty for the others): per robot,
+  // the rows pushed so far this episode and the last ones. For checkpoints (train-high resume).
+  std::vector<float> SaveHistory() const;
+  // Restores SaveHistory()'s values; throws mtac::Error when their count does not fit.
+  void LoadHistory(std::span<const float> saved);
+
  private:
   std::shared_ptr<const ExpertSet> experts_;
   hrl::ControllerConfig config_;
@@ -90,6 +96,14 @@ class MtacController {
   std::vector<int> previous_expert_;
   std::vector<float> high_observations_;  // (num_robots x high_observation_size)
   std::vector<int> due_;
+  // "paper_history": a ring of the last history_length_ joint rows (2n values: the experts'
+  // scaled joint positions and velocities) per robot, and how many were pushed this episode.
+  int history_length_ = 0;
+  int joint_row_size_ = 0;
+  std::vector<float> history_;          // (num_robots x history_length_ x joint_row_size_)
+  std::vector<long> history_count_;     // (num_robots)
+  std::vector<float> history_scratch_;  // (num_history_samples x joint_row_size_)
+  void PushHistory(int i, std::span<const float> low_observation);
 };
 
 }  // namespace mtac::stages

@@ -613,8 +613,11 @@ std::vector<double> HighLevelTrainer::RunIteration(
 
 void HighLevelTrainer::Save(h5::Writer& w) const {
   rl::WriteLearnerState(*ppo_, iteration_, w);
-  for (size_t k = 0; k < groups_.size(); ++k)
+  for (size_t k = 0; k < groups_.size(); ++k) {
     groups_[k].env->SaveState(w, "/trainer_state/env_" + std::to_string(k));
+    if (const std::vector<float> history = groups_[k].controller->SaveHistory(); !history.empty())
+      w.WriteArray("/trainer_state/history_" + std::to_string(k), history);
+  }
   const size_t n = robots_.size();
   std::vector<double> episode(n * 8);
   std::vector<int64_t> previous(n);
@@ -649,6 +652,9 @@ void HighLevelTrainer::Load(const h5::Reader& r) {
   for (size_t k = 0; k < groups_.size(); ++k) {
     groups_[k].env->LoadState(r, "/trainer_state/env_" + std::to_string(k));
     groups_[k].env->GetObservations(groups_[k].observations);
+    if (!groups_[k].controller->SaveHistory().empty())
+      groups_[k].controller->LoadHistory(
+          r.ReadArray<float>("/trainer_state/history_" + std::to_string(k)).data);
   }
   const auto episode = r.ReadArray<double>("/trainer_state/episode").data;
   const auto returns = r.ReadArray<double>("/trainer_state/episode_return").data;

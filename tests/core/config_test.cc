@@ -141,29 +141,52 @@ TEST_CASE("The resolved config written as YAML reads back to the same config", "
 
 namespace {
 
-struct GrownSection {  // ExampleConfig's grid, after a later version added `margin_m`
+struct Margins {
+  double left_m = 0.0;
+  double right_m = 0.5;
+  template <class V>
+  void Visit(V& v) {
+    v("left_m", left_m);
+    v("right_m", right_m);
+  }
+  bool operator==(const Margins&) const = default;
+};
+
+struct GrownSection {  // ExampleConfig's grid, after a later version added `margins`
   int num_rows = 10;
   double tile_length_m = 8.0;
-  std::vector<double> margin_m;
+  Margins margins;
   template <class V>
   void Visit(V& v) {
     v("num_rows", num_rows, Check::Positive());
     v("tile_length_m", tile_length_m, Check::Positive());
-    v("margin_m", margin_m, Check::OmittedAtDefault());
+    v("margins", margins, Check::OmittedAtDefault());
+  }
+};
+
+struct WronglyOmitted {
+  double scale = 0.5;
+  template <class V>
+  void Visit(V& v) {
+    v("scale", scale, Check::OmittedAtDefault());
   }
 };
 
 }  // namespace
 
-TEST_CASE("A field omitted at its default leaves the written config as it was before the field",
+TEST_CASE("A section omitted at its default leaves the written config as it was before it",
           "[core][config]") {
   GridSection before;
   before.num_rows = 4;
   auto after = mtac::config::LoadFromText<GrownSection>("num_rows: 4\n", "test.yaml");
   CHECK(mtac::config::ToYaml(after) == mtac::config::ToYaml(before));
-  after = mtac::config::LoadFromText<GrownSection>("num_rows: 4\nmargin_m: [0.5]\n", "test.yaml");
+  // Any value other than the section's in-class defaults is written, and reads back.
+  after =
+      mtac::config::LoadFromText<GrownSection>("num_rows: 4\nmargins: {right_m: 0.7}\n", "t.yaml");
   const std::string yaml = mtac::config::ToYaml(after);
-  CHECK(yaml.find("margin_m: [0.5]") != std::string::npos);
-  CHECK(mtac::config::LoadFromText<GrownSection>(yaml, "again.yaml").margin_m ==
-        std::vector<double>{0.5});
+  CHECK(yaml.find("margins:") != std::string::npos);
+  CHECK(mtac::config::LoadFromText<GrownSection>(yaml, "again.yaml").margins.right_m == 0.7);
+  // A scalar's default is not known to the writer: refused rather than compared with 0.
+  CHECK_THROWS_WITH(mtac::config::ToYaml(WronglyOmitted{}),
+                    "config: scale: Check::OmittedAtDefault() needs a section with operator==");
 }

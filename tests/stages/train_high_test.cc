@@ -317,6 +317,52 @@ TEST_CASE("Missing or incompatible experts fail before training starts",
   CHECK(!std::filesystem::exists(dir / "high.h5.tmp"));
 }
 
+TEST_CASE("The history observation shows the joint rows of 5 and 10 control steps ago",
+          "[stages][train_high][controller]") {
+  auto experts = std::make_shared<const ExpertSet>(LoadExperts({Experts().a, Experts().b}));
+  PlaneEnv plane(*experts, 1);
+  mtac::hrl::ControllerConfig config;
+  config.observation = "paper_history";
+  config.history.duration_s = 0.2;
+  config.history.interval_s = 0.1;         // 5 control steps of 20 ms
+  config.d_min_s = config.d_max_s = 0.02;  // a decision every step
+  MtacController controller(experts, config, 1, 0.02);
+  REQUIRE(controller.high_observation_size() == 36 + 2 * 24);
+  std::vector<float> obs(48), actions(12), rewards(1), now(84);
+  std::vector<uint8_t> dones(1), time_outs(1);
+  std::vector<std::vector<float>> joint_rows;  // the joint part (values 12..35) of each step
+  const float choose_a[] = {0.9f, 0.1f};
+  for (int t = 0; t < 14; ++t) {
+    plane.env->GetObservations(obs);
+    joint_rows.emplace_back(obs.begin() + 12, obs.begin() + 36);
+    REQUIRE(controller.FindDueRobots(*plane.env, obs).size() == 1);
+    controller.BuildHighObservation(*plane.env, obs, 0, now);
+    for (int m = 1; m <= 2; ++m) {
+      // m x 5 steps ago, or the oldest row this episode (at t = 0: the current one).
+      const auto& expected = joint_rows[std::max(0, t - 5 * m)];
+      CHECK(std::vector<float>(now.begin() + 36 + 24 * (m - 1), now.begin() + 36 + 24 * m) ==
+            expected);
+    }
+    controller.Decide(0, choose_a);
+    controller.ComputeActions(*plane.env, obs, actions);
+    plane.env->Step(actions, {obs, rewards, dones, time_outs});
+  }
+  // Saved and loaded, the history gives the same observation; a new episode starts it again.
+  MtacController copy(experts, config, 1, 0.02);
+  copy.LoadHistory(controller.SaveHistory());
+  std::vector<float> again(84);
+  plane.env->GetObservations(obs);
+  controller.BuildHighObservation(*plane.env, obs, 0, now);
+  copy.BuildHighObservation(*plane.env, obs, 0, again);
+  CHECK(now == again);
+  controller.ResetRobot(0);
+  controller.BuildHighObservation(*plane.env, obs, 0, now);
+  CHECK(std::vector<float>(now.begin() + 36, now.begin() + 60) ==
+        std::vector<float>(obs.begin() + 12, obs.begin() + 36));
+  CHECK_THROWS_WITH(copy.LoadHistory(std::vector<float>(3)),
+                    Catch::StartsWith("MtacController: saved history has 3 values"));
+}
+
 TEST_CASE("train-high resumed after k iterations equals the uninterrupted run bit for bit",
           "[stages][train_high][resume]") {
   mtac::testing::TempDir dir("train_high_resume");
@@ -327,6 +373,22 @@ TEST_CASE("train-high resumed after k iterations equals the uninterrupted run bi
   TrainHigh(TinyHigh({e.a, e.b}, 2), resumed, false, /*threads=*/2);
   const TrainHighSummary s = TrainHigh(TinyHigh({e.a, e.b}, 3), resumed, true, /*threads=*/2);
   CHECK(s.iterations_done == 3);
+  {  // with the history observation, whose rows are part of the checkpoint
+    auto history = [&](int iterations) {
+      TrainHighConfig c = TinyHigh({e.a, e.b}, iterations);
+      c.controller.observation = "paper_history";
+      return c;
+    };
+    const auto straight_history = dir / "straight_history.h5";
+    const auto resumed_history = dir / "resumed_history.h5";
+    TrainHigh(history(3), straight_history, false, /*threads=*/1);
+    TrainHigh(history(2), resumed_history, false, /*threads=*/1);
+    TrainHigh(history(3), resumed_history, true, /*threads=*/1);
+    for (const char* name : {"/actor/layer_0/weight", "/critic/layer_0/weight"})
+      CHECK(Read<float>(straight_history, name) == Read<float>(resumed_history, name));
+    CHECK(Read<double>(straight_history, "/log/mean_return") ==
+          Read<double>(resumed_history, "/log/mean_return"));
+  }
   for (const char* name : {"/actor/layer_0/weight", "/actor/layer_1/bias", "/critic/layer_0/weight",
                            "/policy/std", "/optimizer/exp_avg/actor/layer_0/weight"})
     CHECK(Read<float>(straight, name) == Read<float>(resumed, name));
