@@ -47,7 +47,7 @@ TERRAINS := bumpy stairs steps generalist eval_rows test_map test_map_eval
 POLICY_DIR := artifacts/policies
 # The paper profile runs the paper-scale sweep (30 trials per cell) into reports/paper_scale/.
 SWEEP ?= $(if $(filter paper,$(PROFILE)),paper_scale,paper)
-RUN_NAME := $(if $(filter paper_scale,$(SWEEP)),paper_scale,$(SWEEP)$(SUFFIX))
+RUN_NAME := $(if $(and $(filter paper_scale,$(SWEEP)),$(filter paper,$(PROFILE))),paper_scale,$(SWEEP)$(SUFFIX))
 EVAL_FILE := artifacts/eval/$(RUN_NAME).h5
 REPORT_DIR := reports/$(RUN_NAME)
 # Two trainings at once under -j2 share the cores: one thread each.

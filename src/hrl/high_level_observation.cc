@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 
@@ -19,10 +20,19 @@ HighLevelObservation::HighLevelObservation(const ControllerConfig& config, int n
                   std::to_string(num_dofs));
   size_ = kBaseValues + (config.observation == "compact_15" ? num_experts : 2 * num_dofs);
   if (config.observation == "paper_history") {
+    // Whole numbers of rows and of control steps between rows, as configured.
+    const auto whole = [](double ratio, const std::string& what) {
+      const long n = std::lround(ratio);
+      ThrowUnless(n >= 1 && std::abs(ratio - static_cast<double>(n)) < 1e-6,
+                  "controller.history: " + what + " must be a whole number >= 1, got " +
+                      std::to_string(ratio));
+      return static_cast<int>(n);
+    };
     num_history_samples_ =
-        std::max(1, static_cast<int>(std::lround(config.history.duration_s / config.history.interval_s)));
+        whole(config.history.duration_s / config.history.interval_s, "duration_s / interval_s");
     history_interval_steps_ =
-        std::max(1, static_cast<int>(std::lround(config.history.interval_s / dt_s)));
+        whole(config.history.interval_s / dt_s, "interval_s / the control period");
+
     size_ += num_history_samples_ * 2 * num_dofs;
   }
   if (config.height_samples) num_height_samples_ = config.height_grid_x * config.height_grid_y;

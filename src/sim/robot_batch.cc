@@ -69,17 +69,22 @@ void RobotBatch::StepPhysics(int num_steps) {
     return;
   }
   // Some robots are inactive: share the active ones evenly. A worker steps a robot of another
-  // chunk with its own instance for that robot's added mass (built on first use).
+  // chunk with its own instance for that robot's added mass, built here, before the threads run.
   active_list_.clear();
   for (int i = 0; i < num_robots(); ++i)
     if (active_[i]) active_list_.push_back(i);
+  if (!instances_ready_) {
+    for (auto& worker : workers_)
+      for (const RobotData& d : data_) InstanceFor(*worker, d.added_base_mass_kg);
+    instances_ready_ = true;
+  }
   const long m = static_cast<long>(active_list_.size());
   const int threads = pool_.num_threads();
   auto job = [&](int w) {
     Worker& worker = *workers_[w];
     for (long a = m * w / threads; a < m * (w + 1) / threads; ++a) {
       RobotData& d = data_[active_list_[a]];
-      SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);
+      SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);  // exists: found only
       for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *surface_, inst, worker.scratch, d);
     }
   };
@@ -117,6 +122,7 @@ void RobotBatch::SetAddedBaseMass(int robot, double added_mass_kg) {
   workers_[w]->robot_instance[robot - chunk_begin_[w]] = &InstanceFor(*workers_[w], quantised);
   data_[robot].added_base_mass_kg = quantised;
   data_[robot].delassus_age = 1 << 30;
+  instances_ready_ = false;
 }
 
 void RobotBatch::SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_mps) {

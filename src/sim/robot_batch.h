@@ -81,6 +81,7 @@ class RobotBatch {
   std::vector<uint8_t> active_;   // per robot
   int num_active_ = 0;
   std::vector<int> active_list_;  // scratch: the active robots, rebuilt by StepPhysics
+  bool instances_ready_ = false;  // every worker has an instance for every added mass in use
   ThreadPool pool_;
 };
 

@@ -28,7 +28,7 @@ eval::Table CurriculumOutcomeTable(const std::filesystem::path& policy, int num_
     for (size_t i = first; i < column.size(); ++i) total += column[i];
     return total;
   };
-  t.header = {"level", "time share", "episodes", "falls", "promoted", "demoted", "stayed"};
+  t.header = {"level", "time share", "episodes", "falls", "promoted", "demoted", "neither"};
   t.align = {eval::Align::kRight, eval::Align::kRight, eval::Align::kRight, eval::Align::kRight,
              eval::Align::kRight, eval::Align::kRight, eval::Align::kRight};
   for (int level = 0; r.Has("/log/level_episodes_" + std::to_string(level)); ++level) {

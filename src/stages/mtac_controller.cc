@@ -109,7 +109,7 @@ void MtacController::BuildHighObservation(const env::LocomotionEnv& env,
     // many steps, its oldest row (at its first step, the current one).
     const long count = history_count_[i];
     const int interval = observation_.history_interval_steps();
-    float* scratch = const_cast<float*>(history_scratch_.data());
+    float* scratch = history_scratch_.data();
     for (int m = 1; m <= observation_.num_history_samples(); ++m) {
       const float* row = low.data() + kJointRowOffset;
       if (count > 0) {

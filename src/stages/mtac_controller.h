@@ -100,9 +100,10 @@ class MtacController {
   // scaled joint positions and velocities) per robot, and how many were pushed this episode.
   int history_length_ = 0;
   int joint_row_size_ = 0;
-  std::vector<float> history_;          // (num_robots x history_length_ x joint_row_size_)
-  std::vector<long> history_count_;     // (num_robots)
-  std::vector<float> history_scratch_;  // (num_history_samples x joint_row_size_)
+  std::vector<float> history_;                  // (num_robots x history_length_ x joint_row_size_)
+  std::vector<long> history_count_;             // (num_robots)
+  mutable std::vector<float> history_scratch_;  // (num_history_samples x joint_row_size_); one
+                                                // thread builds observations at a time
   void PushHistory(int i, std::span<const float> low_observation);
 };
 

@@ -543,29 +543,32 @@ std::string PairedSection(const Evaluation& e, const std::vector<Cell>& cells) {
   if (!rows.empty())
     s << "### Evaluation rows\n\n" << eval::ToMarkdown(PairedTable(e, rows)) << "\n";
   if (!map.empty()) s << "### Test map\n\n" << eval::ToMarkdown(PairedTable(e, map)) << "\n";
-  // Bands (and the held-out courses) where every policy scored 0 % or 100 %.
+  // Bands (and the held-out courses) where every policy finished all trials, or every policy
+  // none: nothing there tells them apart.
   std::vector<std::string> uninformative, informative;
   for (const Cell& c : cells) {
     if (c.terrain_type != kTestMap || c.policy != map_policies[0]) continue;
-    bool extreme = true;
+    bool all_none = true, all_every = true;
     for (const Cell& other : cells)
       if (other.terrain_type == kTestMap &&
           ((std::isnan(other.difficulty_scale) && std::isnan(c.difficulty_scale)) ||
            other.difficulty_scale == c.difficulty_scale) &&
-          other.velocity_mps == c.velocity_mps && other.successes > 0 &&
-          other.successes < other.trials())
-        extreme = false;
+          other.velocity_mps == c.velocity_mps) {
+        all_none &= other.successes == 0;
+        all_every &= other.successes == other.trials();
+      }
+    const bool extreme = all_none || all_every;
     (extreme ? uninformative : informative)
         .push_back(BandLabel(c.difficulty_scale) + " at " + Format("%.2f", c.velocity_mps) +
                    " m/s");
   }
   if (!uninformative.empty()) {
-    s << "Not informative (every policy finished all trials or none): ";
+    s << "Not informative (every policy finished all trials, or every policy none): ";
     for (size_t i = 0; i < uninformative.size(); ++i) s << (i ? "; " : "") << uninformative[i];
     s << ".\n\n";
   }
   if (!informative.empty()) {
-    s << "Informative (some policy finished some but not all trials): ";
+    s << "Informative (the policies differ in what they finished): ";
     for (size_t i = 0; i < informative.size(); ++i) s << (i ? "; " : "") << informative[i];
     s << ".\n\n";
   }
@@ -626,8 +629,9 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
       << kCurriculumTableIterations
       << " iterations of training: the share of robot steps spent there, the curriculum episodes "
          "that ended there, and of those the falls, promotions (walked more than half a tile), "
-         "demotions (walked less than half the commanded distance) and the rest, which stayed. "
-         "A robot promoted from the top level restarts on a random level.\n\n";
+         "demotions (walked less than half the commanded distance; at level 0 the level stays "
+         "0) and the rest, neither. A robot promoted from the top level restarts on a random "
+         "level.\n\n";
   for (const auto& [name, table] : inputs.curriculum_tables)
     s << "#### " << name << "\n\n" << eval::ToMarkdown(table) << "\n";
   for (const std::string& png : inputs.high_level_curves)
@@ -729,10 +733,14 @@ ReportSummary RunReport(const ReportOptions& options) {
       inputs.notes.push_back(std::string("training curves failed: ") + error.what());
     }
     for (const auto& info : inputs.policies) {
-      eval::Table table = CurriculumOutcomeTable(info.path, kCurriculumTableIterations);
-      if (!table.rows.empty())
-        inputs.curriculum_tables.emplace_back(info.name + " (`" + info.path + "`)",
-                                              std::move(table));
+      try {
+        eval::Table table = CurriculumOutcomeTable(info.path, kCurriculumTableIterations);
+        if (!table.rows.empty())
+          inputs.curriculum_tables.emplace_back(info.name + " (`" + info.path + "`)",
+                                                std::move(table));
+      } catch (const Error& error) {
+        inputs.notes.push_back("`" + info.path + "`: no curriculum table: " + error.what());
+      }
     }
   }
   // The high-level controllers' own training logs.

@@ -157,7 +157,12 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
   if (resume_from) {
     rl::ReadLearnerState(*resume_from, runner);
     environment.LoadState(*resume_from, "/env_state");
-    log.Read(*resume_from, "/log");
+    // The per-level curriculum counts were added on 2026-12-17: a run from before resumes with
+    // them unknown (NaN) for its earlier iterations.
+    log.Read(*resume_from, "/log", [](const std::string& column) {
+      return column.starts_with("level_episodes_") || column.starts_with("level_falls_") ||
+             column.starts_with("level_promotions_") || column.starts_with("level_demotions_");
+    });
     log.Truncate(static_cast<size_t>(runner.iteration()));
     if (log.num_rows() > 0) wall_offset_s = log.column("wall_time_s").back();
     resume_from.reset();

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "core/error.h"
 
@@ -30,9 +31,16 @@ void TrainingLog::Write(h5::Writer& writer, const std::string& group) const {
     writer.WriteArray(group + "/" + columns_[c], data_[c]);
 }
 
-void TrainingLog::Read(const h5::Reader& reader, const std::string& group) {
-  for (size_t c = 0; c < columns_.size(); ++c)
-    data_[c] = reader.ReadArray<double>(group + "/" + columns_[c]).data;
+void TrainingLog::Read(const h5::Reader& reader, const std::string& group,
+                       const std::function<bool(const std::string&)>& added_later) {
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    const std::string name = group + "/" + columns_[c];
+    if (c > 0 && added_later && added_later(columns_[c]) && !reader.Has(name)) {
+      data_[c].assign(data_[0].size(), std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    data_[c] = reader.ReadArray<double>(name).data;
+  }
   for (size_t c = 1; c < columns_.size(); ++c)
     if (data_[c].size() != data_[0].size())
       throw Error(reader.path().string() + ": " + group + "/" + columns_[c] + ": expected " +

@@ -3,6 +3,7 @@
 // datasets of shape (num_iterations) and mirrored to CSV.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,10 @@ class TrainingLog {
   const std::vector<double>& column(const std::string& name) const;
 
   void Write(h5::Writer& writer, const std::string& group) const;
-  // Reads the columns this log was made with from `group`; a missing column is an error.
-  void Read(const h5::Reader& reader, const std::string& group);
+  // Reads the columns this log was made with from `group`; a missing column is an error unless
+  // `added_later` says it is one of a later version (a log from before it: filled with NaN).
+  void Read(const h5::Reader& reader, const std::string& group,
+            const std::function<bool(const std::string&)>& added_later = nullptr);
   // Writes the log as CSV atomically (PATH.tmp, then rename).
   void WriteCsv(const std::filesystem::path& path) const;
 

@@ -75,11 +75,13 @@ std::vector<TrialSpec> PlanTrials(const eval::SweepConfig& config,
   auto courses_of = [&](const std::string& file, const std::string& type, double scale,
                         const std::string& key) {
     std::vector<int> courses = MatchingCourses(maps.at(file), type, scale);
-    if (courses.empty())
+    if (courses.empty()) {
+      const bool band = type == kTestMapType && !std::isnan(scale);
       throw Error(file + ": no " + (type == kTestMapType ? "test-map" : "evaluation") +
-                  " course of type '" + type + "'" +
+                  " course of type '" + (band ? kTestMapBandCourse : type) + "'" +
                   (std::isnan(scale) ? "" : " at difficulty scale " + ScaleText(scale)) + " (" +
-                  key + ")");
+                  key + (band ? "; the terrain config's test_map.bands makes them" : "") + ")");
+    }
     return courses;
   };
   const eval::RowSweepConfig& rows = config.rows;

@@ -151,8 +151,7 @@ TerrainMap BuildEvalRows(const TerrainConfig& config) {
 
 TerrainMap BuildTestMap(const TerrainConfig& config) {
   const TestMapConfig& t = config.test_map;
-  // Courses (columns): the held-out ones first, then band after band. Streams are keyed by the
-  // course's place in its own group, so adding bands leaves the held-out courses unchanged.
+  // Courses (columns): the held-out ones first, then band after band.
   struct CourseSpec {
     double band_scale;  // NaN for the held-out courses
     int index;          // within its group
@@ -166,14 +165,15 @@ TerrainMap BuildTestMap(const TerrainConfig& config) {
   for (int j = 0; j < num_cols; ++j) {
     const CourseSpec& c = courses[j];
     const bool band = !std::isnan(c.band_scale);
-    const size_t band_index = band ? static_cast<size_t>(j - t.num_maps) / t.bands.num_maps : 0;
     // Held-out course m: layout stream m, tile streams m * sections + k (as before bands existed).
-    // Band b, course m: its own purpose, and tile streams after every held-out tile.
-    Rng layout = band ? MakeRng(config.seed, "test_map_band_layout",
-                                band_index * t.bands.num_maps + static_cast<uint64_t>(c.index))
+    // Band course m at scale s: keyed by (s, m) alone, under their own purpose and above 2^40
+    // for the tiles, so neither the held-out courses nor the other bands change it.
+    const uint64_t band_key =
+        band ? (static_cast<uint64_t>(std::llround(c.band_scale * 1000.0)) << 20) + c.index : 0;
+    Rng layout = band ? MakeRng(config.seed, "test_map_band_layout", band_key)
                       : MakeRng(config.seed, "test_map_layout", static_cast<uint64_t>(c.index));
-    const uint64_t stream_base =
-        static_cast<uint64_t>(band ? t.num_maps + (j - t.num_maps) : c.index) * t.num_sections;
+    const uint64_t stream_base = band ? (uint64_t{1} << 40) + band_key * t.num_sections
+                                      : static_cast<uint64_t>(c.index) * t.num_sections;
     for (int k = 0; k < t.num_sections; ++k) {
       const std::string& family =
           DrawFamily(band && !t.bands.families.empty() ? t.bands.families : t.families, layout);

@@ -302,7 +302,7 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
                     "1 | tie (intervals overlap) |") != std::string::npos);
   CHECK(readme.find("| test map | held-out | 1.00 | Generalized PPO | MTAC (integrated) | 1 / 2 | "
                     "2 / 2 | 2 | 0 | 1 | 1 | tie (intervals overlap) |") != std::string::npos);
-  CHECK(readme.find("Informative (some policy finished some but not all trials): held-out at "
+  CHECK(readme.find("Informative (the policies differ in what they finished): held-out at "
                     "1.00 m/s.") != std::string::npos);
   CHECK(readme.find(
             "![Stair pyramid completion rates (the paper's Table I)](completion_stairs.png)") !=

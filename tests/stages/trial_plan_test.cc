@@ -123,8 +123,9 @@ TEST_CASE("test-map trials run the held-out courses and each band's own courses"
   }
   c.test_map.difficulty_scales = {0.25, 0.5};
   CHECK_THROWS_WITH(PlanTrials(c, maps),
-                    Catch::Contains("rows.h5: no test-map course of type 'test_map' at difficulty "
-                                    "scale 0.5 (test_map.difficulty_scales)"));
+                    Catch::Contains("rows.h5: no test-map course of type 'test_map_band' at "
+                                    "difficulty scale 0.5 (test_map.difficulty_scales; the "
+                                    "terrain config's test_map.bands makes them)"));
 }
 
 }  // namespace mtac::stages

@@ -173,6 +173,24 @@ TEST_CASE(
     }
   }
   CHECK(banded.courses[3].name == "test_map_band_s0.25_r1");
+  // A band course does not depend on the held-out courses or on the other bands: with 3 held-out
+  // courses and the 0.75 band alone, its course r1 has the same ground, height by height.
+  const TerrainMap other = BuildTerrain(Config(
+      "layout: test_map\nraster: {border_size_m: 5}\ntest_map: {num_maps: 3, num_sections: 3, "
+      "difficulty_range: [0.3, 0.6], bands: {difficulty_scales: [0.75], num_maps: 3, families: "
+      "[{family: rough_slope, proportion: 1}]}}\n"));
+  REQUIRE(other.courses[4].name == "test_map_band_s0.75_r1");
+  REQUIRE(banded.courses[6].name == "test_map_band_s0.75_r1");
+  const auto cells_of = [](const TerrainMap& m, int column) {
+    std::vector<float> h;
+    const int cells = static_cast<int>(m.tile_width_m / m.heightfield.cell_size_m);
+    const int y0 = static_cast<int>(
+        (m.tiles[column].bounds_m[2] - m.heightfield.origin_y_m) / m.heightfield.cell_size_m + 0.5);
+    for (int ix = 0; ix < m.heightfield.nx; ++ix)
+      for (int iy = y0; iy < y0 + cells; ++iy) h.push_back(m.heightfield.at(ix, iy));
+    return h;
+  };
+  CHECK(cells_of(other, 4) == cells_of(banded, 6));
   // The held-out courses' ground is the same height by height (the first 2 tiles across, and the
   // border before them).
   const Heightfield& a = plain.heightfield;
