@@ -40,8 +40,9 @@ void AddTerrainCommand(CLI::App& app) {
                     ? std::filesystem::path(options->out).replace_extension(".png")
                     : options->picture;
     if (!options->force) {
-      const FreshnessCheck check =
-          CheckFreshness(options->out, terrain::TerrainHeader(yaml, config.seed));
+      const FreshnessCheck check = CheckFreshness(
+          options->out,
+          terrain::TerrainHeader(yaml, config.seed, terrain::TerrainGeneratorVersion(config)));
       if (check.freshness == Freshness::kUpToDate &&
           (!picture || std::filesystem::exists(*picture))) {
         std::printf("terrain: %s is up to date\n", options->out.c_str());

@@ -13,7 +13,8 @@ TerrainStageSummary RunTerrainStage(const terrain::TerrainConfig& config,
                                     const std::optional<std::filesystem::path>& picture) {
   const auto start = std::chrono::steady_clock::now();
   const terrain::TerrainMap map = terrain::BuildTerrain(config);
-  terrain::WriteTerrainFile(out, map, config_yaml, config.seed);
+  terrain::WriteTerrainFile(out, map, config_yaml, config.seed,
+                            terrain::TerrainGeneratorVersion(config));
   if (picture) terrain::WriteTerrainPicture(map, *picture);
   TerrainStageSummary s;
   s.nx = map.heightfield.nx;

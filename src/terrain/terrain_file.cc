@@ -27,20 +27,28 @@ std::vector<double> Flatten(const Rows& rows, F get) {
 
 }  // namespace
 
-ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed) {
-  return {kTerrainSchema,
-          kTerrainSchemaVersion,
-          "terrain",
-          kTerrainStageVersion,
-          config_yaml,
-          seed,
-          {}};
+ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed, int generator_version) {
+  ArtifactHeader h{kTerrainSchema,
+                   kTerrainSchemaVersion,
+                   "terrain",
+                   kTerrainStageVersion,
+                   config_yaml,
+                   seed,
+                   {}};
+  if (generator_version > 1)
+    h.identity_yaml =
+        config_yaml + "generator_version: " + std::to_string(generator_version) + "\n";
+  return h;
+}
+
+int TerrainGeneratorVersion(const TerrainConfig& config) {
+  return config.layout == "test_map" && !config.test_map.bands.difficulty_scales.empty() ? 2 : 1;
 }
 
 void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,
-                      const std::string& config_yaml, uint64_t seed) {
+                      const std::string& config_yaml, uint64_t seed, int generator_version) {
   h5::Writer w(path);
-  WriteProvenance(w, TerrainHeader(config_yaml, seed));
+  WriteProvenance(w, TerrainHeader(config_yaml, seed, generator_version));
   w.SetAttribute("/", "layout", map.layout);
   w.SetAttribute("/", "num_rows", int64_t{map.num_rows});
   w.SetAttribute("/", "num_cols", int64_t{map.num_cols});

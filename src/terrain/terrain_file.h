@@ -10,6 +10,7 @@
 
 #include "core/provenance.h"
 #include "terrain/heightfield.h"
+#include "terrain/terrain_config.h"
 
 namespace mtac::terrain {
 
@@ -56,11 +57,18 @@ struct TerrainMap {
 };
 
 // The provenance header of a terrain artifact made from this config (for stage skipping).
-ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed);
+// `generator_version` (TerrainGeneratorVersion) enters the identity when above 1, so a generator
+// change for one kind of terrain makes only those files stale.
+ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed,
+                             int generator_version = 1);
+
+// The version of the code that generates this config's terrain beyond kTerrainStageVersion:
+// 2 for a test map with difficulty bands (their courses were re-keyed on 2026-12-17); else 1.
+int TerrainGeneratorVersion(const TerrainConfig& config);
 
 // Writes a terrain artifact atomically (PATH.tmp, then rename), with provenance.
 void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,
-                      const std::string& config_yaml, uint64_t seed);
+                      const std::string& config_yaml, uint64_t seed, int generator_version = 1);
 
 // Reads a terrain artifact, checking schema and version; errors name the file and dataset.
 TerrainMap ReadTerrainFile(const std::filesystem::path& path);
