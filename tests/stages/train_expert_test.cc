@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <hdf5.h>
+
+#include <cmath>
 #include <fstream>
 
 #include "core/hdf5_file.h"
@@ -112,6 +115,35 @@ TEST_CASE("Resuming after k iterations equals the uninterrupted run bit for bit"
   }
   CHECK(a.ReadArray<float>("/env_state/observations").data ==
         b.ReadArray<float>("/env_state/observations").data);
+}
+
+TEST_CASE("A run from before the per-level curriculum columns resumes, with them unknown",
+          "[stages][train_expert][resume]") {
+  mtac::testing::TempDir dir("train_expert_old_log");
+  const auto straight = dir / "straight.h5";
+  const auto old = dir / "old.h5";
+  Train(Tiny(3), straight, false);
+  Train(Tiny(2), old, false);
+  {  // what a checkpoint written before 2026-12-17 lacks
+    const hid_t file = H5Fopen(old.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    for (const char* name : {"/log/level_episodes_0", "/log/level_falls_0",
+                             "/log/level_promotions_0", "/log/level_demotions_0"})
+      REQUIRE(H5Ldelete(file, name, H5P_DEFAULT) >= 0);
+    H5Fclose(file);
+  }
+  REQUIRE_FALSE(mtac::h5::Reader(old).Has("/log/level_episodes_0"));
+  Train(Tiny(3), old, true);
+  const auto episodes = Read<double>(old, "/log/level_episodes_0");
+  REQUIRE(episodes.size() == 3);
+  CHECK(std::isnan(episodes[0]));
+  CHECK(std::isnan(episodes[1]));
+  CHECK(episodes[2] == Read<double>(straight, "/log/level_episodes_0")[2]);
+  // Everything else continues as the uninterrupted run.
+  CHECK(Read<float>(old, "/actor/layer_0/weight") ==
+        Read<float>(straight, "/actor/layer_0/weight"));
+  CHECK(Read<double>(old, "/log/mean_step_reward") ==
+        Read<double>(straight, "/log/mean_step_reward"));
 }
 
 TEST_CASE("A reward schedule changes the rewards, resumes exactly and leaves old configs alone",
