@@ -37,4 +37,9 @@ std::vector<PairedComparison> ComparePolicies(const Evaluation& e, const std::ve
 // One row per comparison: terrain, difficulty, speed, A, B, both rates, A only, B only, p, verdict.
 eval::Table PairedTable(const Evaluation& e, const std::vector<PairedComparison>& comparisons);
 
+// The report README's "Paired comparisons" section: the first row policy against each other
+// row policy, the first test-map policy against each other one, and the test-map bands that are
+// not informative (every policy finished all trials, or every policy none). Empty without pairs.
+std::string PairedComparisonSection(const Evaluation& e, const std::vector<Cell>& cells);
+
 }  // namespace mtac::stages

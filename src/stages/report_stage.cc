@@ -327,11 +327,6 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
   return report;
 }
 
-// The test-map courses of a cell: "held-out" (mixed difficulties) or "band 50 %".
-std::string BandLabel(double scale) {
-  return std::isnan(scale) ? "held-out" : "band " + Percent(scale);
-}
-
 // Share of the samples on each terrain family during which each expert drove the legs.
 std::string ExpertShares(const Evaluation& e, const Cell& c, int family) {
   const EvalRollouts& r = e.rollouts;
@@ -518,63 +513,6 @@ std::vector<TrackingFigure> PlanTrackingFigures(const Evaluation& e,
 
 std::string Code(const std::string& text) { return "`" + text + "`"; }
 
-// Paired comparisons (the first row policy against each other one; the first test-map policy
-// against each other one) and which test-map bands can tell policies apart.
-std::string PairedSection(const Evaluation& e, const std::vector<Cell>& cells) {
-  std::vector<int> row_policies, map_policies;
-  for (const Cell& c : cells) {
-    auto& list = c.terrain_type == kTestMap ? map_policies : row_policies;
-    if (std::find(list.begin(), list.end(), c.policy) == list.end()) list.push_back(c.policy);
-  }
-  std::vector<PairedComparison> rows, map;
-  for (size_t b = 1; b < row_policies.size(); ++b)
-    for (auto& c : ComparePolicies(e, cells, row_policies[0], row_policies[b], false))
-      rows.push_back(c);
-  for (size_t b = 1; b < map_policies.size(); ++b)
-    for (auto& c : ComparePolicies(e, cells, map_policies[0], map_policies[b], true))
-      map.push_back(c);
-  if (rows.empty() && map.empty()) return "";
-  std::ostringstream s;
-  s << "## Paired comparisons\n\nEvery policy runs the same trials: trial k of a cell has the "
-       "same terrain realization and start for all of them. \"A only\" counts the trials only "
-       "A finished, \"B only\" those only B finished; p is the exact two-sided sign test on "
-       "these discordant pairs (small p: the difference is unlikely under equal skill). "
-       "\"intervals\" says whether the two 95 % Wilson intervals are apart.\n\n";
-  if (!rows.empty())
-    s << "### Evaluation rows\n\n" << eval::ToMarkdown(PairedTable(e, rows)) << "\n";
-  if (!map.empty()) s << "### Test map\n\n" << eval::ToMarkdown(PairedTable(e, map)) << "\n";
-  // Bands (and the held-out courses) where every policy finished all trials, or every policy
-  // none: nothing there tells them apart.
-  std::vector<std::string> uninformative, informative;
-  for (const Cell& c : cells) {
-    if (c.terrain_type != kTestMap || c.policy != map_policies[0]) continue;
-    bool all_none = true, all_every = true;
-    for (const Cell& other : cells)
-      if (other.terrain_type == kTestMap &&
-          ((std::isnan(other.difficulty_scale) && std::isnan(c.difficulty_scale)) ||
-           other.difficulty_scale == c.difficulty_scale) &&
-          other.velocity_mps == c.velocity_mps) {
-        all_none &= other.successes == 0;
-        all_every &= other.successes == other.trials();
-      }
-    const bool extreme = all_none || all_every;
-    (extreme ? uninformative : informative)
-        .push_back(BandLabel(c.difficulty_scale) + " at " + Format("%.2f", c.velocity_mps) +
-                   " m/s");
-  }
-  if (!uninformative.empty()) {
-    s << "Not informative (every policy finished all trials, or every policy none): ";
-    for (size_t i = 0; i < uninformative.size(); ++i) s << (i ? "; " : "") << uninformative[i];
-    s << ".\n\n";
-  }
-  if (!informative.empty()) {
-    s << "Informative (the policies differ in what they finished): ";
-    for (size_t i = 0; i < informative.size(); ++i) s << (i ? "; " : "") << informative[i];
-    s << ".\n\n";
-  }
-  return s.str();
-}
-
 std::string Readme(const ReportOptions& options, const Evaluation& e,
                    const std::vector<Cell>& cells, const std::vector<TerrainReport>& reports,
                    const std::vector<TrackingFigure>& figures, const Inputs& inputs,
@@ -605,7 +543,7 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     const std::string stem = "table_" + Slug(r.type);
     s << "Also as [CSV](" << stem << ".csv) and [LaTeX](" << stem << ".tex).\n\n";
   }
-  s << PairedSection(e, cells);
+  s << PairedComparisonSection(e, cells);
   s << "Every cell with its raw numbers: [completion_rates.csv](completion_rates.csv).\n\n"
     << "## Figures\n\n### Completion rates\n\nBars: our completion rate; error bars: 95 % "
        "Wilson interval; diamonds: the paper's value.\n\n";

@@ -22,6 +22,10 @@ std::string IntervalText(const eval::Interval& i) {
 
 std::string CsvNumber(double value) { return std::isnan(value) ? "" : Format("%.6g", value); }
 
+std::string BandLabel(double scale) {
+  return std::isnan(scale) ? "held-out" : "band " + Percent(scale);
+}
+
 std::string Slug(const std::string& text) {
   std::string out;
   for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';

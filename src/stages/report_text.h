@@ -16,6 +16,8 @@ std::string Percent(double fraction);
 std::string IntervalText(const eval::Interval& interval);
 // %.6g, empty for NaN.
 std::string CsvNumber(double value);
+// The test-map courses of a cell: "held-out" (NaN scale, mixed difficulties) or "band 50%".
+std::string BandLabel(double scale);
 // A name usable in file names (letters, digits and '-' kept, the rest '_').
 std::string Slug(const std::string& text);
 
