@@ -17,7 +17,14 @@ std::string Percent(double fraction) { return Format("%.0f%%", 100.0 * fraction)
 
 std::string IntervalText(const eval::Interval& i) {
   if (std::isnan(i.lower)) return "-";
-  return "[" + Percent(i.lower) + ", " + Percent(i.upper) + "]";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, its bug 105329) on the chained
+  // operator+ of a literal and temporaries.
+  std::string text = "[";
+  text += Percent(i.lower);
+  text += ", ";
+  text += Percent(i.upper);
+  text += "]";
+  return text;
 }
 
 std::string CsvNumber(double value) { return std::isnan(value) ? "" : Format("%.6g", value); }
