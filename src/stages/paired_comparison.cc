@@ -6,18 +6,16 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "eval/difficulty_scale.h"
 #include "eval/sign_test.h"
 #include "stages/report_text.h"
 
 namespace mtac::stages {
 namespace {
 
-bool SameScale(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::abs(a - b) < 1e-9;
-}
-
 bool SameCellKey(const Cell& a, const Cell& b) {
-  return a.terrain_type == b.terrain_type && SameScale(a.difficulty_scale, b.difficulty_scale) &&
+  return a.terrain_type == b.terrain_type &&
+         eval::SameDifficultyScale(a.difficulty_scale, b.difficulty_scale) &&
          std::abs(a.velocity_mps - b.velocity_mps) <= 1e-9;
 }
 
@@ -117,8 +115,7 @@ std::string PairedComparisonSection(const Evaluation& e, const std::vector<Cell>
     bool all_none = true, all_every = true;
     for (const Cell& other : cells)
       if (other.terrain_type == "test_map" &&
-          ((std::isnan(other.difficulty_scale) && std::isnan(c.difficulty_scale)) ||
-           other.difficulty_scale == c.difficulty_scale) &&
+          eval::SameDifficultyScale(other.difficulty_scale, c.difficulty_scale) &&
           other.velocity_mps == c.velocity_mps) {
         all_none &= other.successes == 0;
         all_every &= other.successes == other.trials();

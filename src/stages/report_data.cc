@@ -4,14 +4,10 @@
 #include <limits>
 
 #include "core/error.h"
+#include "eval/difficulty_scale.h"
 
 namespace mtac::stages {
 namespace {
-
-bool SameScale(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::abs(a - b) <= 1e-9;
-}
 
 double Mean(double sum, int64_t count) {
   return count > 0 ? sum / static_cast<double>(count) : std::numeric_limits<double>::quiet_NaN();
@@ -168,7 +164,7 @@ std::vector<Cell> GroupCells(const Evaluation& e) {
     Cell* cell = nullptr;
     for (Cell& c : cells)
       if (c.policy == t.policy[i] && c.terrain_type == t.terrain_type[i] &&
-          SameScale(c.difficulty_scale, t.difficulty_scale[i]) &&
+          eval::SameDifficultyScale(c.difficulty_scale, t.difficulty_scale[i]) &&
           std::abs(c.velocity_mps - t.velocity_mps[i]) <= 1e-9)
         cell = &c;
     if (!cell) {
@@ -220,12 +216,13 @@ int64_t RepresentativeTrial(const Evaluation& e, int policy, const std::string& 
   for (size_t i : rows) {
     const double s = t.difficulty_scale[i];
     if (std::isnan(s)) continue;
-    if (std::isnan(scale) || (!SameScale(scale, 1.0) && (SameScale(s, 1.0) || s > scale)))
+    if (std::isnan(scale) || (!eval::SameDifficultyScale(scale, 1.0) &&
+                              (eval::SameDifficultyScale(s, 1.0) || s > scale)))
       scale = s;
   }
   int64_t best = -1;
   for (size_t i : rows) {
-    if (!SameScale(t.difficulty_scale[i], scale)) continue;
+    if (!eval::SameDifficultyScale(t.difficulty_scale[i], scale)) continue;
     if (best < 0) {
       best = static_cast<int64_t>(i);
       continue;

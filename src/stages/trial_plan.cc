@@ -4,13 +4,10 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "eval/difficulty_scale.h"
 
 namespace mtac::stages {
 namespace {
-
-bool SameScale(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::abs(a - b) < 1e-9;
-}
 
 // The stream purpose of a cell's trial starts, e.g. "trial_start/stairs/0.5/1.75".
 std::string CellStream(const std::string& type, double scale, double velocity_mps) {
@@ -40,7 +37,8 @@ std::vector<int> MatchingCourses(const terrain::TerrainMap& map, const std::stri
   for (size_t c = 0; c < map.courses.size(); ++c) {
     const terrain::Course& course = map.courses[c];
     if (course.terrain_type != course_type) continue;
-    if (course_type != kTestMapType && !SameScale(course.difficulty_scale, scale)) continue;
+    if (course_type != kTestMapType && !eval::SameDifficultyScale(course.difficulty_scale, scale))
+      continue;
     out.push_back(static_cast<int>(c));
   }
   return out;
