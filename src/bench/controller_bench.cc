@@ -6,15 +6,15 @@
 
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
+#include "hrl/expert_set.h"
+#include "hrl/mtac_controller.h"
 #include "sim/robot_model.h"
-#include "stages/expert_set.h"
-#include "stages/mtac_controller.h"
 
 namespace mtac::bench {
 namespace {
 
 // ms per control step of ComputeActions with every robot on one expert (argmax) or all (blend).
-double TimeSelector(const std::shared_ptr<const stages::ExpertSet>& experts,
+double TimeSelector(const std::shared_ptr<const hrl::ExpertSet>& experts,
                     const std::string& selector, const ControllerBenchOptions& o) {
   const auto model =
       std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(experts->low_level_config().sim));
@@ -25,7 +25,7 @@ double TimeSelector(const std::shared_ptr<const stages::ExpertSet>& experts,
   hrl::ControllerConfig config;
   config.selector = selector;
   config.d_min_s = config.d_max_s = 1000.0;  // one decision for the whole run
-  stages::MtacController controller(experts, config, o.num_robots, env.dt_s());
+  hrl::MtacController controller(experts, config, o.num_robots, env.dt_s());
   std::vector<float> obs(static_cast<size_t>(o.num_robots) * env.observation_size());
   std::vector<float> actions(static_cast<size_t>(o.num_robots) * env.action_size());
   env.GetObservations(obs);
@@ -47,7 +47,7 @@ double TimeSelector(const std::shared_ptr<const stages::ExpertSet>& experts,
 
 int RunControllerBench(const ControllerBenchOptions& o) {
   std::vector<std::filesystem::path> paths(o.experts.begin(), o.experts.end());
-  const auto experts = std::make_shared<const stages::ExpertSet>(stages::LoadExperts(paths));
+  const auto experts = std::make_shared<const hrl::ExpertSet>(hrl::LoadExperts(paths));
   const double blend_ms = TimeSelector(experts, "blend", o);
   const double argmax_ms = TimeSelector(experts, "argmax", o);
   if (o.json) {

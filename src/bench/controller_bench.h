@@ -3,7 +3,7 @@
 // of the MTAC controller's expert inference per control step, for N robots (512: the paper
 // profile's train-high batch) and three experts.
 //   - argmax: every robot's decision selects one expert (robot i: expert i mod 3), so each expert
-//     runs on its own robots only (stages/mtac_controller.h);
+//     runs on its own robots only (hrl/mtac_controller.h);
 //   - blend: every robot mixes all experts, so every expert runs on every robot, which is what
 //     the controller did for argmax too before 2026-12-17 (the baseline, in the same run).
 // Both on one thread, robots on flat ground standing still (inference does not depend on the

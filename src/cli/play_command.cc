@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "report/training_plots.h"
 #include "stages/play_stage.h"
-#include "stages/training_plots.h"
 
 namespace mtac::cli {
 
@@ -58,7 +58,7 @@ void AddPlotTrainingCommand(CLI::App& app) {
   command->add_option("--policy", *policies, "Policy files (repeatable)")->required();
   command->add_option("--out", *out, "PNG to write")->required();
   command->callback([policies, out] {
-    stages::WriteTrainingCurves(*policies, *out);
+    report::WriteTrainingCurves(*policies, *out);
     std::printf("plot-training: wrote %s\n", out->c_str());
   });
 }

@@ -45,7 +45,7 @@ void AddTrainExpertCommand(CLI::App& app) {
                     "Train from scratch even when --out is up to date or resumable");
   command->callback([options] {
     const auto config =
-        config::Load<stages::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
+        config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
     const std::string yaml = config::ToYaml(config);
     if (options->config.print_config) std::cout << yaml;
     stages::TrainExpertOptions run;

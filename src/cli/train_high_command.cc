@@ -43,7 +43,7 @@ void AddTrainHighCommand(CLI::App& app) {
                     "Train from scratch even when --out is up to date or resumable");
   command->callback([options] {
     const auto config =
-        config::Load<stages::TrainHighConfig>(MakeLoadRequest(options->config, "train_high"));
+        config::Load<hrl::TrainHighConfig>(MakeLoadRequest(options->config, "train_high"));
     const std::string yaml = config::ToYaml(config);
     if (options->config.print_config) std::cout << yaml;
     stages::TrainHighOptions run;

@@ -84,7 +84,7 @@ class LocomotionEnv final : public VecEnv {
   void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
   // Replaces the reward settings from the next step on (a reward curriculum: scales that change
-  // with the iteration, the clip at zero ending; stages/train_expert_config.h RewardsAt).
+  // with the iteration, the clip at zero ending; policy/train_expert_config.h RewardsAt).
   void SetRewards(const RewardConfig& rewards) { config_.rewards = rewards; }
   int num_terrain_levels() const;
   const sim::RobotBatch& batch() const { return batch_; }

@@ -15,12 +15,12 @@
 #include "core/rng.h"
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
+#include "eval/trial_batch.h"
 #include "eval/trial_judge.h"
+#include "eval/trial_plan.h"
+#include "hrl/load_policy_driver.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
-#include "stages/policy_driver.h"
-#include "stages/trial_batch.h"
-#include "stages/trial_plan.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
@@ -97,7 +97,8 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
   SweepConfig effective = config;
   if (!rows_used) effective.rows.policies.clear();
   if (!map_used) effective.test_map.policies.clear();
-  const std::vector<TrialSpec> specs = PlanTrials(effective, maps);  // checks the courses
+  const std::vector<eval::TrialSpec> specs =
+      eval::PlanTrials(effective, maps);  // checks the courses
   if (specs.empty())
     throw Error(
         "evaluate: the sweep plans no trials (rows.terrain_types, "
@@ -115,7 +116,7 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
                     " is an unfinished training run; finish it (the same train command resumes "
                     "it) before evaluating");
     }
-    LoadPolicyDriver(f, 1);
+    hrl::LoadPolicyDriver(f, 1);
   }
   std::vector<std::string> family_names;
   {
@@ -142,12 +143,14 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
   for (auto& [path, map] : maps)
     shared_maps[path] = std::make_shared<const terrain::TerrainMap>(std::move(map));
 
-  std::vector<TrialResult> results(specs.size());
+  std::vector<eval::TrialResult> results(specs.size());
   std::vector<std::string> expert_names;
   for (size_t g = 0; g < groups.size(); ++g) {
     const auto tg = std::chrono::steady_clock::now();
-    RunTrialBatch(config, specs, groups[g], shared_maps.at(group_keys[g].second), family_names,
-                  options.num_threads, results, expert_names);
+    const std::unique_ptr<policy::PolicyDriver> driver =
+        hrl::LoadPolicyDriver(group_keys[g].first, static_cast<int>(groups[g].size()));
+    eval::RunTrialBatch(config, specs, groups[g], *driver, shared_maps.at(group_keys[g].second),
+                        family_names, options.num_threads, results, expert_names);
     if (!options.quiet) {
       int ok = 0;
       for (int i : groups[g]) ok += results[i].outcome == eval::TrialOutcome::kFinished;
@@ -198,18 +201,18 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
   w.WriteStrings(t + "outcome", Column<std::string>(order, [&](int i) {
                    return std::string(eval::OutcomeName(results[i].outcome));
                  }));
-  auto real = [&](const char* name, double TrialResult::*member) {
+  auto real = [&](const char* name, double eval::TrialResult::*member) {
     w.WriteArray(t + name, Column<double>(order, [&](int i) { return results[i].*member; }));
   };
-  real("time_to_finish_s", &TrialResult::time_to_finish_s);
-  real("duration_s", &TrialResult::duration_s);
-  real("distance_m", &TrialResult::distance_m);
-  real("mean_abs_vx_error_mps", &TrialResult::mean_abs_vx_error_mps);
-  real("mean_abs_vy_mps", &TrialResult::mean_abs_vy_mps);
-  real("mean_abs_yaw_rate_error_rad_per_s", &TrialResult::mean_abs_yaw_rate_error_rad_per_s);
-  real("mean_lin_vel_error_mps", &TrialResult::mean_lin_vel_error_mps);
+  real("time_to_finish_s", &eval::TrialResult::time_to_finish_s);
+  real("duration_s", &eval::TrialResult::duration_s);
+  real("distance_m", &eval::TrialResult::distance_m);
+  real("mean_abs_vx_error_mps", &eval::TrialResult::mean_abs_vx_error_mps);
+  real("mean_abs_vy_mps", &eval::TrialResult::mean_abs_vy_mps);
+  real("mean_abs_yaw_rate_error_rad_per_s", &eval::TrialResult::mean_abs_yaw_rate_error_rad_per_s);
+  real("mean_lin_vel_error_mps", &eval::TrialResult::mean_lin_vel_error_mps);
   std::vector<int64_t> offsets, lengths;
-  std::vector<const TrialRollout*> rollouts;
+  std::vector<const eval::TrialRollout*> rollouts;
   int64_t offset = 0;
   for (int i : order) {
     offsets.push_back(offset);
@@ -219,10 +222,10 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
   }
   w.WriteArray(t + "rollout_offset", offsets);
   w.WriteArray(t + "rollout_length", lengths);
-  // Robot layout from the first policy (all share the robot; LoadPolicyDriver checked files).
-  const std::unique_ptr<PolicyDriver> any = LoadPolicyDriver(policy_files.at(0), 1);
+  // Robot layout from the first policy (all share the robot; hrl::LoadPolicyDriver checked files).
+  const std::unique_ptr<policy::PolicyDriver> any = hrl::LoadPolicyDriver(policy_files.at(0), 1);
   const sim::RobotModel model = sim::LoadRobotModel(any->low_level_config().sim);
-  TrialRollout::WriteAll(w, "/rollouts", rollouts, model.num_dofs(), model.num_feet());
+  eval::TrialRollout::WriteAll(w, "/rollouts", rollouts, model.num_dofs(), model.num_feet());
   const double dt_s = any->low_level_config().sim.dt_s * any->low_level_config().sim.decimation;
   w.SetAttribute("/rollouts", "dt_s", dt_s * config.trial.rollout_stride_steps);
   w.SetAttribute("/rollouts", "joint_names", model.config.joint_names);
@@ -233,7 +236,7 @@ EvaluateSummary RunEvaluate(const SweepConfig& config, const std::string& config
 
   EvaluateSummary s;
   s.num_trials = static_cast<int>(specs.size());
-  for (const TrialResult& r : results)
+  for (const eval::TrialResult& r : results)
     s.num_successes += r.outcome == eval::TrialOutcome::kFinished;
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;

@@ -8,17 +8,17 @@
 #include "core/provenance.h"
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
+#include "eval/rollout_recorder.h"
+#include "hrl/load_policy_driver.h"
+#include "report/gnuplot.h"
 #include "sim/robot_model.h"
-#include "stages/gnuplot.h"
-#include "stages/policy_driver.h"
-#include "stages/rollout_recorder.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
 namespace {
 
 // Gait diagram of robot 0: one bar per foot for each stance interval of the last `window_s`.
-void WriteGaitDiagram(const RolloutRecorder& rec, int num_feet,
+void WriteGaitDiagram(const eval::RolloutRecorder& rec, int num_feet,
                       const std::vector<std::string>& foot_names, double dt_s, double window_s,
                       const std::string& title, const std::filesystem::path& png) {
   const int steps = rec.num_steps();
@@ -43,15 +43,16 @@ void WriteGaitDiagram(const RolloutRecorder& rec, int num_feet,
   for (int f = 0; f < num_feet; ++f) s << (f ? ", " : "") << "'" << foot_names[f] << "' " << f;
   s << ")\nset xrange [" << first * dt_s << ":" << steps * dt_s << "]\nset grid xtics\nunset key\n"
     << "plot $stance using 1:2:3:(0) with vectors nohead lw 14 lc rgb '#2b6cb0'\n";
-  RenderPng(s.str(), png, 1000, 320);
+  report::RenderPng(s.str(), png, 1000, 320);
 }
 
 }  // namespace
 
 PlaySummary RunPlay(const PlayOptions& o) {
   // A low-level policy or the MTAC controller (a high-level policy file).
-  const std::unique_ptr<PolicyDriver> driver = LoadPolicyDriver(o.policy, o.num_episodes);
-  const TrainExpertConfig& policy_config = driver->low_level_config();
+  const std::unique_ptr<policy::PolicyDriver> driver =
+      hrl::LoadPolicyDriver(o.policy, o.num_episodes);
+  const policy::TrainExpertConfig& policy_config = driver->low_level_config();
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(policy_config.sim));
   std::shared_ptr<const terrain::TerrainMap> terrain;
   if (o.terrain != "plane")
@@ -86,7 +87,7 @@ PlaySummary RunPlay(const PlayOptions& o) {
   std::vector<float> obs(static_cast<size_t>(n) * environment.observation_size()),
       actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
   std::vector<uint8_t> dones(n), time_outs(n), alive(n, 1);
-  RolloutRecorder recorder(n, model->num_dofs(), num_feet, steps);
+  eval::RolloutRecorder recorder(n, model->num_dofs(), num_feet, steps);
   std::vector<Eigen::Vector3d> start(n);
   for (int i = 0; i < n; ++i) start[i] = sim::p_GB_G(environment.batch().data(i));
   std::vector<Eigen::Vector3d> last_alive_position = start;

@@ -16,17 +16,17 @@
 #include "core/config_recipe.h"
 #include "core/error.h"
 #include "eval/paper_results.h"
-#include "eval/results_table.h"
-#include "stages/curriculum_table.h"
-#include "stages/high_level_training_plots.h"
-#include "stages/high_policy_file.h"
-#include "stages/paired_comparison.h"
-#include "stages/policy_file.h"
-#include "stages/report_data.h"
-#include "stages/report_plots.h"
-#include "stages/report_text.h"
-#include "stages/train_expert_config.h"
-#include "stages/training_plots.h"
+#include "hrl/high_policy_file.h"
+#include "policy/policy_file.h"
+#include "policy/train_expert_config.h"
+#include "report/curriculum_table.h"
+#include "report/high_level_training_plots.h"
+#include "report/paired_comparison.h"
+#include "report/report_data.h"
+#include "report/report_plots.h"
+#include "report/report_text.h"
+#include "report/results_table.h"
+#include "report/training_plots.h"
 
 namespace mtac::stages {
 namespace {
@@ -56,19 +56,19 @@ std::string TableCaption(const std::string& type) {
 
 // Terrain types in report order: the paper's tables, then others as they appear, the test map
 // last.
-std::vector<std::string> TerrainOrder(const std::vector<Cell>& cells) {
+std::vector<std::string> TerrainOrder(const std::vector<report::Cell>& cells) {
   std::vector<std::string> order;
   for (const char* type : {"stairs", "bumpy", "steps"})
-    for (const Cell& c : cells)
+    for (const report::Cell& c : cells)
       if (c.terrain_type == type) {
         order.push_back(type);
         break;
       }
-  for (const Cell& c : cells)
+  for (const report::Cell& c : cells)
     if (c.terrain_type != kTestMap &&
         std::find(order.begin(), order.end(), c.terrain_type) == order.end())
       order.push_back(c.terrain_type);
-  for (const Cell& c : cells)
+  for (const report::Cell& c : cells)
     if (c.terrain_type == kTestMap) {
       order.push_back(kTestMap);
       break;
@@ -110,7 +110,7 @@ struct Inputs {
   std::vector<std::string> notes;              // files skipped, and why
   std::vector<std::string> high_level_curves;  // PNGs of the high-level policies' training logs
   // Per-level curriculum outcomes at the end of training, one per policy that logged them.
-  std::vector<std::pair<std::string, eval::Table>> curriculum_tables;
+  std::vector<std::pair<std::string, report::Table>> curriculum_tables;
 };
 
 int64_t YamlInt(const YAML::Node& root, const char* section, const char* key, int64_t fallback) {
@@ -123,7 +123,7 @@ int64_t YamlInt(const YAML::Node& root, const char* section, const char* key, in
 // The profile in `profiles_dir` whose train_expert budget (robots, iterations) matches.
 std::string MatchProfile(const std::filesystem::path& profiles_dir, int64_t num_envs,
                          int64_t max_iterations) {
-  const TrainExpertConfig defaults;
+  const policy::TrainExpertConfig defaults;
   std::error_code ec;
   if (!std::filesystem::is_directory(profiles_dir, ec)) return "not recorded";
   std::vector<std::filesystem::path> files;
@@ -144,7 +144,7 @@ std::string MatchProfile(const std::filesystem::path& profiles_dir, int64_t num_
   return "custom";
 }
 
-Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir) {
+Inputs ReadInputs(const report::Evaluation& e, const std::filesystem::path& profiles_dir) {
   std::vector<std::string> paths = e.provenance.input_paths;
   for (const auto& file : e.trials.policy_file)
     if (std::find(paths.begin(), paths.end(), file) == paths.end()) paths.push_back(file);
@@ -178,10 +178,10 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
         inputs.terrains.push_back(path);
         continue;
       }
-      const bool low_level = schema == kPolicySchema;
+      const bool low_level = schema == policy::kPolicySchema;
       if (!low_level && (used_by.empty() || !r.HasAttribute("/", "config_yaml"))) {
-        inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
-                               ": no training curves");
+        inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " +
+                               policy::kPolicySchema + ": no training curves");
         continue;
       }
       // A low-level policy, or another policy artifact the trials used (the high-level MTAC
@@ -192,7 +192,7 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
       const Provenance p = ReadProvenance(r);
       info.name = r.HasAttribute("/", "name") ? r.GetStringAttribute("/", "name") : "";
       const YAML::Node config = YAML::Load(p.config_yaml);
-      const TrainExpertConfig defaults;
+      const policy::TrainExpertConfig defaults;
       info.num_envs = YamlInt(config, "env", "num_envs", low_level ? defaults.env.num_envs : 0);
       info.max_iterations =
           YamlInt(config, "train", "max_iterations", low_level ? defaults.train.max_iterations : 0);
@@ -208,9 +208,9 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
             low_level ? MatchProfile(profiles_dir, info.num_envs, info.max_iterations) : "-";
       if (!low_level) {
         inputs.others.push_back(info);
-        if (schema != kHighPolicySchema)  // high-level policies get curves of their own
-          inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " + kPolicySchema +
-                                 ": no training curves");
+        if (schema != hrl::kHighPolicySchema)  // high-level policies get curves of their own
+          inputs.notes.push_back("`" + path + "`: schema '" + schema + "', not " +
+                                 policy::kPolicySchema + ": no training curves");
         continue;
       }
       if (!r.Has("/log/iteration")) {
@@ -234,41 +234,41 @@ Inputs ReadInputs(const Evaluation& e, const std::filesystem::path& profiles_dir
 
 struct TerrainReport {
   std::string type;
-  eval::Table table;
+  report::Table table;
   std::vector<std::string> groups;  // completion chart groups
   std::vector<std::string> series;  // policy labels
-  std::vector<CompletionBar> bars;
+  std::vector<report::CompletionBar> bars;
 };
 
 std::string GroupLabel(double scale, double velocity) {
-  return (std::isnan(scale) ? std::string() : Percent(scale) + ", ") + Format("%.2f", velocity) +
-         " m/s";
+  return (std::isnan(scale) ? std::string() : report::Percent(scale) + ", ") +
+         report::Format("%.2f", velocity) + " m/s";
 }
 
-TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
+TerrainReport TerrainTable(const report::Evaluation& e, const std::vector<report::Cell>& cells,
                            const eval::PaperResults& paper, const std::string& type) {
   TerrainReport report;
   report.type = type;
-  eval::Table& t = report.table;
+  report::Table& t = report.table;
   t.caption = TableCaption(type);
-  t.label = "tab:" + Slug(type);
+  t.label = "tab:" + report::Slug(type);
   t.header = {"Policy", "Terr. Type",  "Terr. Difficulty", "Vel. (m/s)",         "C.R.",
               "95% CI", "n",           "C.R. (paper)",     "time to finish (s)", "falls",
               "stuck",  "left course", "distance (m)"};
-  using eval::Align;
+  using report::Align;
   t.align.assign(t.header.size(), Align::kRight);
   t.align[0] = t.align[1] = Align::kLeft;
   struct Row {
     double velocity, scale;
     int rank;
-    const Cell* cell;  // null: a paper row we did not run
+    const report::Cell* cell;  // null: a paper row we did not run
     std::string label;
     std::optional<eval::PaperResult> reported;
   };
   std::vector<Row> rows;
-  for (const Cell& c : cells) {
+  for (const report::Cell& c : cells) {
     if (c.terrain_type != type) continue;
-    const EvalPolicy& p = e.policies[static_cast<size_t>(c.policy)];
+    const report::EvalPolicy& p = e.policies[static_cast<size_t>(c.policy)];
     rows.push_back(
         {c.velocity_mps, c.difficulty_scale, PolicyRank(paper, p.label, c.policy), &c, p.label,
          eval::FindPaperResult(paper, p.label, type, c.difficulty_scale, c.velocity_mps)});
@@ -303,19 +303,19 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
   }
   for (const Row& row : rows) {
     const std::string reported =
-        row.reported ? Percent(row.reported->completion_rate) : "not reported";
-    const std::string difficulty = std::isnan(row.scale) ? "-" : Percent(row.scale);
+        row.reported ? report::Percent(row.reported->completion_rate) : "not reported";
+    const std::string difficulty = std::isnan(row.scale) ? "-" : report::Percent(row.scale);
     if (!row.cell) {
-      t.AddRow({row.label, TerrainTitle(type), difficulty, Format("%.2f", row.velocity), "not run",
-                "-", "0", reported, "-", "-", "-", "-", "-"});
+      t.AddRow({row.label, TerrainTitle(type), difficulty, report::Format("%.2f", row.velocity),
+                "not run", "-", "0", reported, "-", "-", "-", "-", "-"});
       continue;
     }
-    const Cell& c = *row.cell;
-    t.AddRow({row.label, TerrainTitle(type), difficulty, Format("%.2f", row.velocity),
-              Percent(c.completion_rate()), IntervalText(c.interval), std::to_string(c.trials()),
-              reported, Format("%.1f", c.mean_time_to_finish_s), std::to_string(c.falls),
-              std::to_string(c.stuck), std::to_string(c.left_course),
-              Format("%.2f", c.mean_distance_m)});
+    const report::Cell& c = *row.cell;
+    t.AddRow({row.label, TerrainTitle(type), difficulty, report::Format("%.2f", row.velocity),
+              report::Percent(c.completion_rate()), report::IntervalText(c.interval),
+              std::to_string(c.trials()), reported, report::Format("%.1f", c.mean_time_to_finish_s),
+              std::to_string(c.falls), std::to_string(c.stuck), std::to_string(c.left_course),
+              report::Format("%.2f", c.mean_distance_m)});
     const std::string group = GroupLabel(row.scale, row.velocity);
     auto g = std::find(report.groups.begin(), report.groups.end(), group);
     if (g == report.groups.end()) g = report.groups.insert(report.groups.end(), group);
@@ -328,8 +328,8 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
 }
 
 // Share of the samples on each terrain family during which each expert drove the legs.
-std::string ExpertShares(const Evaluation& e, const Cell& c, int family) {
-  const EvalRollouts& r = e.rollouts;
+std::string ExpertShares(const report::Evaluation& e, const report::Cell& c, int family) {
+  const report::EvalRollouts& r = e.rollouts;
   std::vector<int64_t> counts(r.expert_names.size(), 0);
   int64_t on_family = 0;
   bool has_experts = false;
@@ -348,15 +348,15 @@ std::string ExpertShares(const Evaluation& e, const Cell& c, int family) {
   std::string text;
   for (size_t x = 0; x < counts.size(); ++x)
     text += (x ? ", " : "") + r.expert_names[x] + " " +
-            Percent(static_cast<double>(counts[x]) / static_cast<double>(on_family));
+            report::Percent(static_cast<double>(counts[x]) / static_cast<double>(on_family));
   return text;
 }
 
-TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
+TerrainReport TestMapTable(const report::Evaluation& e, const std::vector<report::Cell>& cells,
                            const eval::PaperResults& paper) {
   TerrainReport report;
   report.type = kTestMap;
-  eval::Table& t = report.table;
+  report::Table& t = report.table;
   t.caption = TableCaption(kTestMap);
   t.label = "tab:test_map";
   t.header = {"Policy",
@@ -371,7 +371,7 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
               "falls",
               "stuck",
               "distance (m)"};
-  using eval::Align;
+  using report::Align;
   t.align.assign(t.header.size(), Align::kRight);
   t.align[0] = t.align[1] = Align::kLeft;
   const auto& families = e.rollouts.terrain_family_names;
@@ -381,39 +381,40 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
   }
   t.header.push_back("paper");
   t.align.push_back(Align::kLeft);
-  std::vector<const Cell*> rows;
-  for (const Cell& c : cells)
+  std::vector<const report::Cell*> rows;
+  for (const report::Cell& c : cells)
     if (c.terrain_type == kTestMap) rows.push_back(&c);
   // Held-out courses first, then the bands by difficulty; within each, by speed, then policy.
-  const auto band_rank = [](const Cell* c) {
+  const auto band_rank = [](const report::Cell* c) {
     return std::isnan(c->difficulty_scale) ? -1.0 : c->difficulty_scale;
   };
-  std::stable_sort(rows.begin(), rows.end(), [&](const Cell* a, const Cell* b) {
+  std::stable_sort(rows.begin(), rows.end(), [&](const report::Cell* a, const report::Cell* b) {
     if (band_rank(a) != band_rank(b)) return band_rank(a) < band_rank(b);
     if (a->velocity_mps != b->velocity_mps) return a->velocity_mps < b->velocity_mps;
     return PolicyRank(paper, e.policies[static_cast<size_t>(a->policy)].label, a->policy) <
            PolicyRank(paper, e.policies[static_cast<size_t>(b->policy)].label, b->policy);
   });
-  for (const Cell* c : rows) {
-    const EvalPolicy& p = e.policies[static_cast<size_t>(c->policy)];
-    std::vector<std::string> cellsText = {p.label,
-                                          BandLabel(c->difficulty_scale),
-                                          Format("%.2f", c->velocity_mps),
-                                          Percent(c->completion_rate()),
-                                          IntervalText(c->interval),
-                                          std::to_string(c->trials()),
-                                          Format("%.1f", c->mean_time_to_finish_s),
-                                          Format("%.3f", c->mean_abs_vx_error_mps),
-                                          Format("%.3f", c->mean_abs_yaw_rate_error_rad_per_s),
-                                          std::to_string(c->falls),
-                                          std::to_string(c->stuck),
-                                          Format("%.2f", c->mean_distance_m)};
+  for (const report::Cell* c : rows) {
+    const report::EvalPolicy& p = e.policies[static_cast<size_t>(c->policy)];
+    std::vector<std::string> cellsText = {
+        p.label,
+        report::BandLabel(c->difficulty_scale),
+        report::Format("%.2f", c->velocity_mps),
+        report::Percent(c->completion_rate()),
+        report::IntervalText(c->interval),
+        std::to_string(c->trials()),
+        report::Format("%.1f", c->mean_time_to_finish_s),
+        report::Format("%.3f", c->mean_abs_vx_error_mps),
+        report::Format("%.3f", c->mean_abs_yaw_rate_error_rad_per_s),
+        std::to_string(c->falls),
+        std::to_string(c->stuck),
+        report::Format("%.2f", c->mean_distance_m)};
     for (size_t f = 0; f < families.size(); ++f)
       cellsText.push_back(ExpertShares(e, *c, static_cast<int>(f)));
     cellsText.push_back("not reported");
     t.AddRow(std::move(cellsText));
-    const std::string group =
-        BandLabel(c->difficulty_scale) + ", " + Format("%.2f", c->velocity_mps) + " m/s";
+    const std::string group = report::BandLabel(c->difficulty_scale) + ", " +
+                              report::Format("%.2f", c->velocity_mps) + " m/s";
     auto g = std::find(report.groups.begin(), report.groups.end(), group);
     if (g == report.groups.end()) g = report.groups.insert(report.groups.end(), group);
     auto s = std::find(report.series.begin(), report.series.end(), p.label);
@@ -427,9 +428,9 @@ TerrainReport TestMapTable(const Evaluation& e, const std::vector<Cell>& cells,
 }
 
 // Every cell with its raw numbers, for scripts.
-eval::Table RawCells(const Evaluation& e, const std::vector<Cell>& cells,
-                     const eval::PaperResults& paper) {
-  eval::Table t;
+report::Table RawCells(const report::Evaluation& e, const std::vector<report::Cell>& cells,
+                       const eval::PaperResults& paper) {
+  report::Table t;
   t.header = {"policy",
               "label",
               "terrain_type",
@@ -448,17 +449,19 @@ eval::Table RawCells(const Evaluation& e, const std::vector<Cell>& cells,
               "mean_distance_m",
               "mean_abs_vx_error_mps",
               "mean_abs_yaw_rate_error_rad_per_s"};
-  for (const Cell& c : cells) {
-    const EvalPolicy& p = e.policies[static_cast<size_t>(c.policy)];
+  for (const report::Cell& c : cells) {
+    const report::EvalPolicy& p = e.policies[static_cast<size_t>(c.policy)];
     const auto reported =
         eval::FindPaperResult(paper, p.label, c.terrain_type, c.difficulty_scale, c.velocity_mps);
-    t.AddRow({p.name, p.label, c.terrain_type, CsvNumber(c.difficulty_scale),
-              CsvNumber(c.velocity_mps), std::to_string(c.trials()), std::to_string(c.successes),
-              CsvNumber(c.completion_rate()), CsvNumber(c.interval.lower),
-              CsvNumber(c.interval.upper), reported ? CsvNumber(reported->completion_rate) : "",
-              std::to_string(c.falls), std::to_string(c.stuck), std::to_string(c.left_course),
-              CsvNumber(c.mean_time_to_finish_s), CsvNumber(c.mean_distance_m),
-              CsvNumber(c.mean_abs_vx_error_mps), CsvNumber(c.mean_abs_yaw_rate_error_rad_per_s)});
+    t.AddRow({p.name, p.label, c.terrain_type, report::CsvNumber(c.difficulty_scale),
+              report::CsvNumber(c.velocity_mps), std::to_string(c.trials()),
+              std::to_string(c.successes), report::CsvNumber(c.completion_rate()),
+              report::CsvNumber(c.interval.lower), report::CsvNumber(c.interval.upper),
+              reported ? report::CsvNumber(reported->completion_rate) : "", std::to_string(c.falls),
+              std::to_string(c.stuck), std::to_string(c.left_course),
+              report::CsvNumber(c.mean_time_to_finish_s), report::CsvNumber(c.mean_distance_m),
+              report::CsvNumber(c.mean_abs_vx_error_mps),
+              report::CsvNumber(c.mean_abs_yaw_rate_error_rad_per_s)});
   }
   return t;
 }
@@ -474,7 +477,7 @@ struct TrackingFigure {
   std::string title;
 };
 
-std::vector<TrackingFigure> PlanTrackingFigures(const Evaluation& e,
+std::vector<TrackingFigure> PlanTrackingFigures(const report::Evaluation& e,
                                                 const std::vector<std::string>& terrains,
                                                 const eval::PaperResults& paper) {
   std::vector<int> order(e.policies.size());
@@ -486,23 +489,23 @@ std::vector<TrackingFigure> PlanTrackingFigures(const Evaluation& e,
   std::vector<TrackingFigure> figures;
   for (const auto& type : terrains)
     for (int p : order) {
-      const int64_t row = RepresentativeTrial(e, p, type);
+      const int64_t row = report::RepresentativeTrial(e, p, type);
       if (row < 0) continue;
       const size_t i = static_cast<size_t>(row);
-      const EvalPolicy& policy = e.policies[static_cast<size_t>(p)];
-      const EvalTrials& t = e.trials;
+      const report::EvalPolicy& policy = e.policies[static_cast<size_t>(p)];
+      const report::EvalTrials& t = e.trials;
       TrackingFigure f;
       f.row = i;
-      const std::string slug = Slug(policy.name) + "_" + Slug(type);
+      const std::string slug = report::Slug(policy.name) + "_" + report::Slug(type);
       f.tracking_png = "tracking_" + slug + ".png";
       f.joints_png = "joints_" + slug + ".png";
       f.heading = policy.label + " (" + policy.name + ") on " + TerrainTitle(type);
       f.title = f.heading + ": " +
                 (std::isnan(t.difficulty_scale[i])
                      ? std::string()
-                     : "difficulty " + Percent(t.difficulty_scale[i]) + ", ") +
-                Format("%.2f", t.velocity_mps[i]) + " m/s, trial " + std::to_string(t.trial[i]) +
-                ", course " + t.course_name[i] + ": " + t.outcome[i];
+                     : "difficulty " + report::Percent(t.difficulty_scale[i]) + ", ") +
+                report::Format("%.2f", t.velocity_mps[i]) + " m/s, trial " +
+                std::to_string(t.trial[i]) + ", course " + t.course_name[i] + ": " + t.outcome[i];
       figures.push_back(f);
     }
   return figures;
@@ -513,8 +516,9 @@ std::vector<TrackingFigure> PlanTrackingFigures(const Evaluation& e,
 
 std::string Code(const std::string& text) { return "`" + text + "`"; }
 
-std::string Readme(const ReportOptions& options, const Evaluation& e,
-                   const std::vector<Cell>& cells, const std::vector<TerrainReport>& reports,
+std::string Readme(const ReportOptions& options, const report::Evaluation& e,
+                   const std::vector<report::Cell>& cells,
+                   const std::vector<TerrainReport>& reports,
                    const std::vector<TrackingFigure>& figures, const Inputs& inputs,
                    bool have_training_curves, const eval::PaperResults& paper) {
   const Provenance& p = e.provenance;
@@ -535,20 +539,20 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
        "in a fall; distance is the mean forward progress from the start line.\n\n"
     << "## Tables\n\n";
   for (const auto& r : reports) {
-    s << "### " << r.table.caption << "\n\n" << eval::ToMarkdown(r.table) << "\n";
+    s << "### " << r.table.caption << "\n\n" << report::ToMarkdown(r.table) << "\n";
     if (r.type == kTestMap)
       s << "The paper reports no numbers for the test map (\"not reported\"). \"experts on F\" "
            "is, for a policy with experts, the share of the time on terrain family F during which "
            "each expert drove the legs.\n\n";
-    const std::string stem = "table_" + Slug(r.type);
+    const std::string stem = "table_" + report::Slug(r.type);
     s << "Also as [CSV](" << stem << ".csv) and [LaTeX](" << stem << ".tex).\n\n";
   }
-  s << PairedComparisonSection(e, cells);
+  s << report::PairedComparisonSection(e, cells);
   s << "Every cell with its raw numbers: [completion_rates.csv](completion_rates.csv).\n\n"
     << "## Figures\n\n### Completion rates\n\nBars: our completion rate; error bars: 95 % "
        "Wilson interval; diamonds: the paper's value.\n\n";
   for (const auto& r : reports)
-    s << "![" << r.table.caption << "](completion_" << Slug(r.type) << ".png)\n\n";
+    s << "![" << r.table.caption << "](completion_" << report::Slug(r.type) << ".png)\n\n";
   s << "### Command and joint tracking\n\nOne rollout per policy and terrain type: the first "
        "trial at difficulty 100 % (else the largest difficulty run) and the lowest commanded "
        "velocity. Top: commanded (dashed) and measured base velocities; bottom: the left-front "
@@ -571,7 +575,7 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
          "0) and the rest, neither. A robot promoted from the top level restarts on a random "
          "level.\n\n";
   for (const auto& [name, table] : inputs.curriculum_tables)
-    s << "#### " << name << "\n\n" << eval::ToMarkdown(table) << "\n";
+    s << "#### " << name << "\n\n" << report::ToMarkdown(table) << "\n";
   for (const std::string& png : inputs.high_level_curves)
     s << "![high-level training curves](" << png << ")\n\n";
   for (const auto& note : inputs.notes) s << "- " << note << "\n";
@@ -594,7 +598,7 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
   }
   s << "\n";
   if (!inputs.policies.empty() || !inputs.others.empty()) {
-    eval::Table t;
+    report::Table t;
     t.header = {"policy file", "used by", "name",       "profile", "robots",
                 "iterations",  "seed",    "git commit", "created"};
     const auto count = [](int64_t n) { return n > 0 ? std::to_string(n) : std::string("-"); };
@@ -608,7 +612,7 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
     s << "Policies (the profile and --set overrides their training recorded; for files written "
          "before those were recorded, the profile whose training budget matches, from "
       << Code(options.profiles_dir.string()) << ", marked \"by budget\"):\n\n"
-      << eval::ToMarkdown(t) << "\n";
+      << report::ToMarkdown(t) << "\n";
   }
   s << "The sweep config (" << Code("config_yaml") << " of the evaluation file):\n\n```yaml\n"
     << p.config_yaml << (p.config_yaml.empty() || p.config_yaml.back() == '\n' ? "" : "\n")
@@ -621,14 +625,14 @@ std::string Readme(const ReportOptions& options, const Evaluation& e,
 ReportSummary RunReport(const ReportOptions& options) {
   // Read and check every input before writing anything.
   const eval::PaperResults paper = eval::LoadPaperResults(options.paper);
-  const Evaluation e = ReadEvaluation(options.in);
-  const std::vector<Cell> cells = GroupCells(e);
+  const report::Evaluation e = report::ReadEvaluation(options.in);
+  const std::vector<report::Cell> cells = report::GroupCells(e);
   const std::vector<std::string> terrains = TerrainOrder(cells);
   std::vector<TerrainReport> reports;
   for (const auto& type : terrains)
     reports.push_back(type == kTestMap ? TestMapTable(e, cells, paper)
                                        : TerrainTable(e, cells, paper, type));
-  const eval::Table raw = RawCells(e, cells, paper);
+  const report::Table raw = RawCells(e, cells, paper);
   const std::vector<TrackingFigure> figures = PlanTrackingFigures(e, terrains, paper);
   Inputs inputs = ReadInputs(e, options.profiles_dir);
 
@@ -636,26 +640,26 @@ ReportSummary RunReport(const ReportOptions& options) {
   summary.num_trials = static_cast<int64_t>(e.trials.size());
   summary.num_cells = static_cast<int64_t>(cells.size());
   const auto write = [&](const std::string& name, const std::string& text) {
-    eval::WriteTextFileAtomic(options.out / name, text);
+    report::WriteTextFileAtomic(options.out / name, text);
     summary.files.push_back(options.out / name);
   };
   for (const auto& r : reports) {
-    const std::string stem = "table_" + Slug(r.type);
-    write(stem + ".md", "## " + r.table.caption + "\n\n" + eval::ToMarkdown(r.table));
-    write(stem + ".tex", eval::ToLatex(r.table));
-    write(stem + ".csv", eval::ToCsv(r.table));
+    const std::string stem = "table_" + report::Slug(r.type);
+    write(stem + ".md", "## " + r.table.caption + "\n\n" + report::ToMarkdown(r.table));
+    write(stem + ".tex", report::ToLatex(r.table));
+    write(stem + ".csv", report::ToCsv(r.table));
   }
-  write("completion_rates.csv", eval::ToCsv(raw));
+  write("completion_rates.csv", report::ToCsv(raw));
   for (const auto& r : reports) {
-    const auto png = options.out / ("completion_" + Slug(r.type) + ".png");
-    WriteCompletionChart(
+    const auto png = options.out / ("completion_" + report::Slug(r.type) + ".png");
+    report::WriteCompletionChart(
         r.type == kTestMap ? "Integrated test map: success rates" : r.table.caption, r.groups,
         r.series, r.bars, png);
     summary.files.push_back(png);
   }
   for (const auto& f : figures) {
-    WriteTrackingPlot(e, f.row, f.title, options.out / f.tracking_png);
-    WriteJointGridPlot(e, f.row, f.title, options.out / f.joints_png);
+    report::WriteTrackingPlot(e, f.row, f.title, options.out / f.tracking_png);
+    report::WriteJointGridPlot(e, f.row, f.title, options.out / f.joints_png);
     summary.files.push_back(options.out / f.tracking_png);
     summary.files.push_back(options.out / f.joints_png);
   }
@@ -664,7 +668,7 @@ ReportSummary RunReport(const ReportOptions& options) {
     std::vector<std::filesystem::path> files;
     for (const auto& info : inputs.policies) files.push_back(info.path);
     try {
-      WriteTrainingCurves(files, options.out / "training_curves.png");
+      report::WriteTrainingCurves(files, options.out / "training_curves.png");
       summary.files.push_back(options.out / "training_curves.png");
       have_curves = true;
     } catch (const Error& error) {
@@ -672,7 +676,7 @@ ReportSummary RunReport(const ReportOptions& options) {
     }
     for (const auto& info : inputs.policies) {
       try {
-        eval::Table table = CurriculumOutcomeTable(info.path, kCurriculumTableIterations);
+        report::Table table = report::CurriculumOutcomeTable(info.path, kCurriculumTableIterations);
         if (!table.rows.empty())
           inputs.curriculum_tables.emplace_back(info.name + " (`" + info.path + "`)",
                                                 std::move(table));
@@ -689,10 +693,10 @@ ReportSummary RunReport(const ReportOptions& options) {
     } catch (const Error&) {
       continue;
     }
-    if (schema != kHighPolicySchema) continue;
-    const std::string png = "training_curves_" + Slug(info.name) + ".png";
+    if (schema != hrl::kHighPolicySchema) continue;
+    const std::string png = "training_curves_" + report::Slug(info.name) + ".png";
     try {
-      WriteHighLevelTrainingCurves(info.path, options.out / png);
+      report::WriteHighLevelTrainingCurves(info.path, options.out / png);
       summary.files.push_back(options.out / png);
       inputs.high_level_curves.push_back(png);
     } catch (const Error& error) {

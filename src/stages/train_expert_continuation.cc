@@ -10,9 +10,9 @@
 
 namespace mtac::stages {
 
-std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
-                                long iterations_done) {
-  TrainExpertConfig same = stored;
+std::string ContinuationProblem(const policy::TrainExpertConfig& stored,
+                                const policy::TrainExpertConfig& config, long iterations_done) {
+  policy::TrainExpertConfig same = stored;
   same.train = config.train;
   same.reward_schedule = config.reward_schedule;
   same.only_positive_rewards_until_iteration = config.only_positive_rewards_until_iteration;
@@ -36,9 +36,9 @@ std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpe
   return "";
 }
 
-std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config) {
+std::string ResumeProblem(const h5::Reader& reader, const policy::TrainExpertConfig& config) {
   const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
-  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
+  const policy::TrainExpertConfig stored = config::LoadFromText<policy::TrainExpertConfig>(
       stored_yaml, reader.path().string() + ": config_yaml");
   // The file must be current for its own config: same stage and schema versions, same inputs.
   const FreshnessCheck own =
@@ -48,7 +48,8 @@ std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& con
   return ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
 }
 
-std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config) {
+std::string StoredRunProblem(const std::filesystem::path& out,
+                             const policy::TrainExpertConfig& config) {
   if (!std::filesystem::exists(out)) return "no such file";
   try {
     const h5::Reader reader(out);

@@ -9,13 +9,13 @@
 #include "core/provenance.h"
 #include "env/locomotion_env.h"
 #include "env/reward_schedule.h"
+#include "policy/policy_file.h"
 #include "rl/checkpoint.h"
 #include "rl/on_policy_runner.h"
+#include "rl/training_log.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
-#include "stages/policy_file.h"
 #include "stages/train_expert_continuation.h"
-#include "stages/training_log.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
@@ -106,7 +106,7 @@ std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
 }
 
 // The stored run must be one that `config` continues (stages/train_expert_continuation.h).
-void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
+void CheckResumable(const h5::Reader& reader, const policy::TrainExpertConfig& config) {
   if (const std::string problem = ResumeProblem(reader, config); !problem.empty())
     throw Error(reader.path().string() + ": cannot resume: " + problem +
                 "; run without --resume to start again");
@@ -114,18 +114,18 @@ void CheckResumable(const h5::Reader& reader, const TrainExpertConfig& config) {
 
 }  // namespace
 
-ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
-                                 bool complete, int64_t iteration) {
-  ArtifactHeader h{kPolicySchema,
-                   kPolicySchemaVersion,
+ArtifactHeader TrainExpertHeader(const policy::TrainExpertConfig& config,
+                                 const std::string& config_yaml, bool complete, int64_t iteration) {
+  ArtifactHeader h{policy::kPolicySchema,
+                   policy::kPolicySchemaVersion,
                    "train-expert",
-                   kTrainExpertStageVersion,
+                   policy::kTrainExpertStageVersion,
                    config_yaml,
                    config.seed,
                    {}};
   h.inputs.push_back(config.sim.urdf);
   if (config.env.terrain.file != "plane") h.inputs.push_back(config.env.terrain.file);
-  TrainExpertConfig identity = config;
+  policy::TrainExpertConfig identity = config;
   identity.train = {};
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
@@ -134,7 +134,8 @@ ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::str
   return h;
 }
 
-TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
+TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
+                                  const std::string& config_yaml,
                                   const TrainExpertOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // Everything that can fail on bad input is loaded before training starts.
@@ -146,13 +147,13 @@ TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::st
   std::unique_ptr<h5::Reader> resume_from;
   if (options.resume) {
     resume_from = std::make_unique<h5::Reader>(
-        h5::Reader::OpenArtifact(options.out, kPolicySchema, kPolicySchemaVersion));
+        h5::Reader::OpenArtifact(options.out, policy::kPolicySchema, policy::kPolicySchemaVersion));
     CheckResumable(*resume_from, config);
   }
 
   env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
   rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
-  TrainingLog log(LogColumns(environment.num_terrain_levels()));
+  rl::TrainingLog log(LogColumns(environment.num_terrain_levels()));
   double wall_offset_s = 0.0;
   if (resume_from) {
     rl::ReadLearnerState(*resume_from, runner);

@@ -9,7 +9,7 @@
 
 #include "core/config_recipe.h"
 #include "core/provenance.h"
-#include "stages/train_expert_config.h"
+#include "policy/train_expert_config.h"
 
 namespace mtac::stages {
 
@@ -35,10 +35,11 @@ struct TrainExpertSummary {
 // The provenance header of the policy file this config trains (inputs: the robot's URDF and the
 // terrain file). The training budget (train.*) is not part of its identity, so a finished run can
 // be extended by resuming it with a larger max_iterations.
-ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
-                                 bool complete, int64_t iteration);
+ArtifactHeader TrainExpertHeader(const policy::TrainExpertConfig& config,
+                                 const std::string& config_yaml, bool complete, int64_t iteration);
 
-TrainExpertSummary RunTrainExpert(const TrainExpertConfig& config, const std::string& config_yaml,
+TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
+                                  const std::string& config_yaml,
                                   const TrainExpertOptions& options);
 
 }  // namespace mtac::stages

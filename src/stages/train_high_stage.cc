@@ -16,18 +16,18 @@
 #include "env/locomotion_env.h"
 #include "hrl/categorical_policy.h"
 #include "hrl/categorical_ppo_update.h"
+#include "hrl/expert_set.h"
 #include "hrl/high_level_reward.h"
+#include "hrl/high_policy_file.h"
+#include "hrl/mtac_controller.h"
 #include "hrl/semi_mdp_gae.h"
 #include "rl/checkpoint.h"
 #include "rl/gae.h"
 #include "rl/gaussian.h"
 #include "rl/ppo.h"
+#include "rl/training_log.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
-#include "stages/expert_set.h"
-#include "stages/high_policy_file.h"
-#include "stages/mtac_controller.h"
-#include "stages/training_log.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
@@ -50,7 +50,7 @@ struct Group {
   std::vector<terrain::Tile> start_tiles;  // curricula: tiles episodes may start from
   std::vector<int> tile_family;            // per map tile, index into the family list
   std::unique_ptr<env::LocomotionEnv> env;
-  std::unique_ptr<MtacController> controller;
+  std::unique_ptr<hrl::MtacController> controller;
   int offset = 0;  // global index of the group's first robot
   int num_envs = 0;
   std::vector<float> observations, actions, rewards;
@@ -99,8 +99,8 @@ std::string Clock(double seconds) {
   return buffer;
 }
 
-void CheckResumable(const h5::Reader& reader, const TrainHighConfig& config) {
-  TrainHighConfig stored = config::LoadFromText<TrainHighConfig>(
+void CheckResumable(const h5::Reader& reader, const hrl::TrainHighConfig& config) {
+  hrl::TrainHighConfig stored = config::LoadFromText<hrl::TrainHighConfig>(
       reader.GetStringAttribute("/", "config_yaml"), reader.path().string() + ": config_yaml");
   stored.train = config.train;
   if (config::ToYaml(stored) != config::ToYaml(config))
@@ -153,7 +153,7 @@ void ReadRngs(const h5::Reader& r, const std::string& group, std::vector<RobotSt
 
 class HighLevelTrainer {
  public:
-  HighLevelTrainer(const TrainHighConfig& config, int num_threads);
+  HighLevelTrainer(const hrl::TrainHighConfig& config, int num_threads);
 
   // One PPO iteration: collection of num_steps_per_env decisions per robot, then the update.
   std::vector<double> RunIteration(
@@ -164,7 +164,7 @@ class HighLevelTrainer {
   void Load(const h5::Reader& r);
   int64_t iteration() const { return iteration_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
-  const ExpertSet& experts() const { return *experts_; }
+  const hrl::ExpertSet& experts() const { return *experts_; }
   int high_observation_size() const { return groups_[0].controller->high_observation_size(); }
   int high_action_size() const { return groups_[0].controller->high_action_size(); }
 
@@ -177,8 +177,8 @@ class HighLevelTrainer {
   void FinishTransition(RobotState& r, int robot, bool done, float next_value);
   void BootstrapTimeOuts();
 
-  TrainHighConfig config_;
-  std::shared_ptr<const ExpertSet> experts_;
+  hrl::TrainHighConfig config_;
+  std::shared_ptr<const hrl::ExpertSet> experts_;
   std::shared_ptr<const sim::RobotModel> model_;
   std::vector<std::filesystem::path> inputs_;
   std::vector<std::string> families_;  // terrain families, sorted, with "flat" and "other"
@@ -206,15 +206,15 @@ class HighLevelTrainer {
   int64_t iteration_ = 0;
 };
 
-HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_threads)
+HighLevelTrainer::HighLevelTrainer(const hrl::TrainHighConfig& config, int num_threads)
     : config_(config),
       actor_ws_(rl::MlpShape{1, {1}, 1}, 1),
       critic_ws_(rl::MlpShape{1, {1}, 1}, 1) {
   // Everything that can fail on bad input is loaded before training starts.
   std::vector<std::filesystem::path> expert_paths(config.experts.begin(), config.experts.end());
-  experts_ = std::make_shared<const ExpertSet>(LoadExperts(expert_paths));
+  experts_ = std::make_shared<const hrl::ExpertSet>(hrl::LoadExperts(expert_paths));
   inputs_ = expert_paths;
-  const TrainExpertConfig& low = experts_->low_level_config();
+  const policy::TrainExpertConfig& low = experts_->low_level_config();
   model_ = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(low.sim));
   dt_s_ = low.sim.dt_s * low.sim.decimation;
   max_episode_steps_ = std::lround(config.episodes.episode_length_s / dt_s_);
@@ -260,7 +260,8 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
       throw Error(experts_->paths.front().string() + ": observation size " +
                   std::to_string(experts_->policies.front().observation_size) +
                   " differs from its environment's " + std::to_string(g.env->observation_size()));
-    g.controller = std::make_unique<MtacController>(experts_, config.controller, g.num_envs, dt_s_);
+    g.controller =
+        std::make_unique<hrl::MtacController>(experts_, config.controller, g.num_envs, dt_s_);
     g.offset = num_robots_;
     num_robots_ += g.num_envs;
     g.observations.resize(static_cast<size_t>(g.num_envs) * g.env->observation_size());
@@ -678,19 +679,19 @@ void HighLevelTrainer::Load(const h5::Reader& r) {
 
 }  // namespace
 
-ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+ArtifactHeader TrainHighHeader(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                                bool complete, int64_t iteration) {
-  ArtifactHeader h{kHighPolicySchema,
-                   kHighPolicySchemaVersion,
+  ArtifactHeader h{hrl::kHighPolicySchema,
+                   hrl::kHighPolicySchemaVersion,
                    "train-high",
-                   kTrainHighStageVersion,
+                   hrl::kTrainHighStageVersion,
                    config_yaml,
                    config.seed,
                    {}};
   for (const std::string& e : config.experts) h.inputs.emplace_back(e);
   for (const std::string& f : config.episodes.terrain_files)
     if (f != "plane") h.inputs.emplace_back(f);
-  TrainHighConfig identity = config;
+  hrl::TrainHighConfig identity = config;
   identity.train = {};
   h.identity_yaml = config::ToYaml(identity);
   h.complete = complete;
@@ -699,17 +700,17 @@ ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string&
   return h;
 }
 
-TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& config_yaml,
+TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<h5::Reader> resume_from;
   if (options.resume) {
-    resume_from = std::make_unique<h5::Reader>(
-        h5::Reader::OpenArtifact(options.out, kHighPolicySchema, kHighPolicySchemaVersion));
+    resume_from = std::make_unique<h5::Reader>(h5::Reader::OpenArtifact(
+        options.out, hrl::kHighPolicySchema, hrl::kHighPolicySchemaVersion));
     CheckResumable(*resume_from, config);
   }
   HighLevelTrainer trainer(config, options.num_threads);
-  TrainingLog log(trainer.LogColumns());
+  rl::TrainingLog log(trainer.LogColumns());
   double wall_offset_s = 0.0;
   if (resume_from) {
     trainer.Load(*resume_from);

@@ -11,7 +11,7 @@
 
 #include "core/config_recipe.h"
 #include "core/provenance.h"
-#include "stages/train_high_config.h"
+#include "hrl/train_high_config.h"
 
 namespace mtac::rl {
 class RolloutStorage;
@@ -43,10 +43,10 @@ struct TrainHighSummary {
 // The provenance header of the high-level policy this config trains (inputs: the expert files,
 // then the terrain files). train.* is not part of its identity, so a finished run can be
 // extended by resuming it with a larger max_iterations.
-ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+ArtifactHeader TrainHighHeader(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                                bool complete, int64_t iteration);
 
-TrainHighSummary RunTrainHigh(const TrainHighConfig& config, const std::string& config_yaml,
+TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options);
 
 }  // namespace mtac::stages

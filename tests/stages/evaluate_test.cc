@@ -13,6 +13,7 @@
 #include "test_util.h"
 
 using namespace mtac::stages;
+using namespace mtac::policy;
 namespace fs = std::filesystem;
 
 namespace {

@@ -10,6 +10,7 @@
 #include "test_util.h"
 
 using namespace mtac::stages;
+using namespace mtac::policy;
 
 TEST_CASE("play writes (steps x episodes x k) rollouts and a summary", "[stages][play]") {
   mtac::testing::TempDir dir("play");

@@ -14,14 +14,16 @@
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
-#include "eval/results_table.h"
-#include "stages/policy_file.h"
-#include "stages/report_data.h"
-#include "stages/train_expert_config.h"
+#include "policy/policy_file.h"
+#include "policy/train_expert_config.h"
+#include "report/report_data.h"
+#include "report/results_table.h"
 #include "test_util.h"
 
 using namespace mtac;
 using namespace mtac::stages;
+using namespace mtac::policy;
+using namespace mtac::report;
 
 namespace {
 
@@ -263,7 +265,7 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
         "| Generalized PPO | Stairs | 100% | 1.75 | not run | - | 0 | 13% | - | - | - | - | - |");
 
   // The CSV holds the same cells as the Markdown.
-  const eval::Table csv = eval::ParseCsv(testing::ReadText(o.out / "table_stairs.csv"), "csv");
+  const report::Table csv = report::ParseCsv(testing::ReadText(o.out / "table_stairs.csv"), "csv");
   REQUIRE(csv.rows.size() == 8);
   CHECK(csv.header[4] == "C.R.");
   CHECK(csv.rows[2][5] == "[21%, 94%]");
@@ -281,7 +283,8 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
                  "steps 0% | not reported |") != std::string::npos);
 
   // Raw numbers per cell.
-  const eval::Table raw = eval::ParseCsv(testing::ReadText(o.out / "completion_rates.csv"), "raw");
+  const report::Table raw =
+      report::ParseCsv(testing::ReadText(o.out / "completion_rates.csv"), "raw");
   REQUIRE(raw.rows.size() == 5);
   CHECK(raw.rows[1][0] == "expert");
   CHECK(raw.rows[1][5] == "3");

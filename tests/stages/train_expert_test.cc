@@ -13,11 +13,12 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "core/up_to_date.h"
-#include "stages/policy_file.h"
+#include "policy/policy_file.h"
 #include "stages/train_expert_continuation.h"
 #include "test_util.h"
 
 using namespace mtac::stages;
+using namespace mtac::policy;
 
 namespace {
 

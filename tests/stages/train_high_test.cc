@@ -13,19 +13,22 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "env/evaluation_config.h"
+#include "hrl/expert_set.h"
+#include "hrl/high_policy_file.h"
+#include "hrl/load_policy_driver.h"
+#include "hrl/mtac_controller.h"
+#include "policy/policy_driver.h"
+#include "policy/policy_file.h"
+#include "policy/policy_inference.h"
 #include "rl/rollout_storage.h"
 #include "sim/robot_model.h"
-#include "stages/expert_set.h"
-#include "stages/high_policy_file.h"
-#include "stages/mtac_controller.h"
 #include "stages/play_stage.h"
-#include "stages/policy_driver.h"
-#include "stages/policy_file.h"
-#include "stages/policy_inference.h"
 #include "stages/train_expert_stage.h"
 #include "test_util.h"
 
 using namespace mtac::stages;
+using namespace mtac::policy;
+using namespace mtac::hrl;
 
 namespace {
 

@@ -1,0 +1,60 @@
+#include "eval/trial_rollout.h"
+
+namespace mtac::eval {
+
+void TrialRollout::Reserve(int64_t n) {
+  t_s_.reserve(n);
+  for (auto* v : {&p_GB_G_, &rpy_GB_rad_, &v_GB_B_, &w_GB_B_, &command_}) v->reserve(3 * n);
+  joint_pos_rad_.reserve(num_dofs_ * n);
+  joint_target_rad_.reserve(num_dofs_ * n);
+  foot_contact_.reserve(num_feet_ * n);
+  active_expert_.reserve(n);
+  terrain_family_.reserve(n);
+}
+
+void TrialRollout::Append(const TrialSample& s) {
+  t_s_.push_back(s.t_s);
+  p_GB_G_.insert(p_GB_G_.end(), s.p_GB_G, s.p_GB_G + 3);
+  rpy_GB_rad_.insert(rpy_GB_rad_.end(), s.rpy_GB_rad, s.rpy_GB_rad + 3);
+  v_GB_B_.insert(v_GB_B_.end(), s.v_GB_B, s.v_GB_B + 3);
+  w_GB_B_.insert(w_GB_B_.end(), s.w_GB_B, s.w_GB_B + 3);
+  command_.insert(command_.end(), s.command, s.command + 3);
+  for (int k = 0; k < num_dofs_; ++k) {
+    joint_pos_rad_.push_back(static_cast<float>(s.joint_pos_rad[k]));
+    joint_target_rad_.push_back(static_cast<float>(s.joint_target_rad[k]));
+  }
+  foot_contact_.insert(foot_contact_.end(), s.foot_contact, s.foot_contact + num_feet_);
+  active_expert_.push_back(s.active_expert);
+  terrain_family_.push_back(s.terrain_family);
+}
+
+void TrialRollout::WriteAll(h5::Writer& w, const std::string& g,
+                            const std::vector<const TrialRollout*>& rollouts, int num_dofs,
+                            int num_feet) {
+  hsize_t total = 0;
+  for (const TrialRollout* r : rollouts) total += r->size();
+  auto gather = [&](auto member, int width, const char* name) {
+    using T = typename std::remove_reference_t<decltype(rollouts[0]->*member)>::value_type;
+    std::vector<T> all;
+    all.reserve(total * width);
+    for (const TrialRollout* r : rollouts)
+      all.insert(all.end(), (r->*member).begin(), (r->*member).end());
+    if (width == 1)
+      w.WriteArray(g + "/" + name, all.data(), {total});
+    else
+      w.WriteArray(g + "/" + name, all.data(), {total, static_cast<hsize_t>(width)});
+  };
+  gather(&TrialRollout::t_s_, 1, "t_s");
+  gather(&TrialRollout::p_GB_G_, 3, "p_GB_G");
+  gather(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
+  gather(&TrialRollout::v_GB_B_, 3, "v_GB_B");
+  gather(&TrialRollout::w_GB_B_, 3, "w_GB_B");
+  gather(&TrialRollout::command_, 3, "command");
+  gather(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
+  gather(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
+  gather(&TrialRollout::foot_contact_, num_feet, "foot_contact");
+  gather(&TrialRollout::active_expert_, 1, "active_expert");
+  gather(&TrialRollout::terrain_family_, 1, "terrain_family");
+}
+
+}  // namespace mtac::eval

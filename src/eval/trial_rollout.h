@@ -1,0 +1,48 @@
+#pragma once
+// The rollout of one evaluation trial, sampled every few control steps (the /rollouts datasets of
+// an evaluation file, docs/artifacts.md): base pose and twist, the command actually applied,
+// joint positions and targets, foot contacts, the expert driving the legs, and the terrain family
+// under the base. Reserve() once, then Append() allocates nothing.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/hdf5_file.h"
+
+namespace mtac::eval {
+
+struct TrialSample {
+  float t_s = 0.0f;
+  float p_GB_G[3] = {};
+  float rpy_GB_rad[3] = {};
+  float v_GB_B[3] = {};
+  float w_GB_B[3] = {};
+  float command[3] = {};                     // v_x (m/s), v_y (m/s), yaw rate (rad/s)
+  const double* joint_pos_rad = nullptr;     // (num_dofs)
+  const double* joint_target_rad = nullptr;  // (num_dofs)
+  const uint8_t* foot_contact = nullptr;     // (num_feet)
+  int8_t active_expert = -1;
+  int8_t terrain_family = -1;
+};
+
+class TrialRollout {
+ public:
+  TrialRollout(int num_dofs, int num_feet) : num_dofs_(num_dofs), num_feet_(num_feet) {}
+  void Reserve(int64_t samples);
+  void Append(const TrialSample& s);
+  int64_t size() const { return static_cast<int64_t>(t_s_.size()); }
+
+  // Concatenates `rollouts` in order into datasets under `group` (t_s, p_GB_G, ...).
+  static void WriteAll(h5::Writer& writer, const std::string& group,
+                       const std::vector<const TrialRollout*>& rollouts, int num_dofs,
+                       int num_feet);
+
+ private:
+  int num_dofs_, num_feet_;
+  std::vector<float> t_s_, p_GB_G_, rpy_GB_rad_, v_GB_B_, w_GB_B_, command_, joint_pos_rad_,
+      joint_target_rad_;
+  std::vector<uint8_t> foot_contact_;
+  std::vector<int8_t> active_expert_, terrain_family_;
+};
+
+}  // namespace mtac::eval

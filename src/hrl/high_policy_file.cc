@@ -1,0 +1,49 @@
+#include "hrl/high_policy_file.h"
+
+#include "core/error.h"
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "core/sha256.h"
+#include "rl/checkpoint.h"
+#include "rl/ppo.h"
+
+namespace mtac::hrl {
+
+LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
+  const h5::Reader reader =
+      h5::Reader::OpenArtifact(path, kHighPolicySchema, kHighPolicySchemaVersion);
+  LoadedHighPolicy policy;
+  policy.path = path;
+  policy.config = config::LoadFromText<TrainHighConfig>(
+      reader.GetStringAttribute("/", "config_yaml"), path.string() + ": config_yaml");
+  const Provenance provenance = ReadProvenance(reader);
+  std::vector<std::filesystem::path> paths;
+  for (const std::string& expert : policy.config.experts) {
+    if (!std::filesystem::exists(expert))
+      throw Error(path.string() + ": expert policy file " + expert + " not found");
+    // The expert must be the one trained with: the same published fingerprint (config, inputs,
+    // iterations), whatever its time stamps.
+    const std::vector<std::string> recorded =
+        reader.HasAttribute("/", "input_fingerprints")
+            ? reader.GetStringsAttribute("/", "input_fingerprints")
+            : provenance.input_sha256;
+    const bool by_fingerprint = reader.HasAttribute("/", "input_fingerprints");
+    for (size_t k = 0; k < provenance.input_paths.size() && k < recorded.size(); ++k)
+      if (provenance.input_paths[k] == expert &&
+          (by_fingerprint ? InputFingerprint(expert) : Sha256File(expert)) != recorded[k])
+        throw Error(path.string() + ": expert policy file " + expert +
+                    " has changed since the high-level policy was trained (fingerprint differs); "
+                    "retrain it with train-high");
+    paths.emplace_back(expert);
+  }
+  policy.experts = std::make_shared<const ExpertSet>(LoadExperts(paths));
+  policy.observation_size = static_cast<int>(reader.GetIntAttribute("/", "observation_size"));
+  policy.action_size = static_cast<int>(reader.GetIntAttribute("/", "action_size"));
+  policy.model = std::make_unique<rl::ActorCritic>(
+      rl::MakeActorCriticShape(policy.config.ppo, policy.observation_size, policy.action_size));
+  rl::ReadPolicyParameters(reader, *policy.model);
+  policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
+  return policy;
+}
+
+}  // namespace mtac::hrl

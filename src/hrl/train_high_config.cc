@@ -1,0 +1,16 @@
+#include "hrl/train_high_config.h"
+
+namespace mtac::hrl {
+
+std::string TrainHighConfig::Validate() const {
+  if (experts.size() < 2) return "experts: at least two expert policy files are needed";
+  if (episodes.terrain_files.empty())
+    return "episodes.terrain_files: at least one terrain file is needed";
+  if (episodes.command_speeds_mps.empty())
+    return "episodes.command_speeds_mps: at least one speed is needed";
+  if (episodes.tile_difficulty_range[1] < episodes.tile_difficulty_range[0])
+    return "episodes.tile_difficulty_range: the upper bound is below the lower bound";
+  return controller.Validate();
+}
+
+}  // namespace mtac::hrl

@@ -1,0 +1,35 @@
+#include "policy/policy_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/hdf5_file.h"
+#include "env/observations.h"
+#include "rl/checkpoint.h"
+#include "rl/ppo.h"
+
+namespace mtac::policy {
+
+LoadedPolicy LoadPolicy(const std::filesystem::path& path) {
+  const h5::Reader reader = h5::Reader::OpenArtifact(path, kPolicySchema, kPolicySchemaVersion);
+  LoadedPolicy policy;
+  policy.path = path;
+  const std::string config_yaml = reader.GetStringAttribute("/", "config_yaml");
+  policy.config =
+      config::LoadFromText<TrainExpertConfig>(config_yaml, path.string() + ": config_yaml");
+  // A policy trained before contact.terrain_surface existed knew only the bilinear surface: it is
+  // played and evaluated there (docs/simulation.md, "Terrain surface").
+  const YAML::Node root = YAML::Load(config_yaml);
+  const YAML::Node sim = root["sim"];
+  const YAML::Node contact = sim ? sim["contact"] : YAML::Node();
+  if (!(contact && contact["terrain_surface"]))
+    policy.config.sim.contact.terrain_surface = "bilinear";
+  policy.observation_size = static_cast<int>(reader.GetIntAttribute("/", "observation_size"));
+  policy.action_size = static_cast<int>(reader.GetIntAttribute("/", "action_size"));
+  policy.model = std::make_unique<rl::ActorCritic>(
+      rl::MakeActorCriticShape(policy.config.ppo, policy.observation_size, policy.action_size));
+  rl::ReadPolicyParameters(reader, *policy.model);
+  policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
+  return policy;
+}
+
+}  // namespace mtac::policy

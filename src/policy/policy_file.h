@@ -1,0 +1,35 @@
+#pragma once
+// Policy artifacts (schema "mtac.policy", docs/artifacts.md): a trained low-level policy with
+// everything needed to use it (its resolved training config, hence robot, observation and action
+// layout) and to resume training (learner state at the root as rl/checkpoint.h writes it, the
+// environment state under /env_state, the training log under /log).
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/provenance.h"
+#include "policy/train_expert_config.h"
+#include "rl/actor_critic.h"
+
+namespace mtac::policy {
+
+inline constexpr char kPolicySchema[] = "mtac.policy";
+inline constexpr int64_t kPolicySchemaVersion = 1;
+inline constexpr int64_t kTrainExpertStageVersion = 1;
+
+// A policy loaded for inference: the config it was trained with and its networks.
+struct LoadedPolicy {
+  std::filesystem::path path;
+  TrainExpertConfig config;
+  std::unique_ptr<rl::ActorCritic> model;
+  int observation_size = 0;
+  int action_size = 0;
+  int64_t iteration = 0;
+};
+
+// Reads a policy file; errors name the file (wrong schema, truncated, missing dataset).
+LoadedPolicy LoadPolicy(const std::filesystem::path& path);
+
+}  // namespace mtac::policy
