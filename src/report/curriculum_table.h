@@ -10,9 +10,12 @@
 
 namespace mtac::report {
 
+// The report's curriculum table sums these last iterations of training.
+inline constexpr int kCurriculumTableIterations = 50;
+
 // The table for `policy`'s last `num_last_iterations` iterations (all when fewer). Returns an
 // empty table when the log has no per-level outcome columns (files trained before they existed).
 // Throws mtac::Error when the file cannot be read.
-report::Table CurriculumOutcomeTable(const std::filesystem::path& policy, int num_last_iterations);
+Table CurriculumOutcomeTable(const std::filesystem::path& policy, int num_last_iterations);
 
 }  // namespace mtac::report
