@@ -8,6 +8,7 @@ add_library(mtac_core STATIC
   yaml_difference.cc
   up_to_date.cc
   rng.cc
+  rng_io.cc
   sha256.cc
   thread_pool.cc
   ${MTAC_GENERATED_DIR}/version_info.cc)

@@ -206,8 +206,9 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   const sim::RobotData& d = batch_.data(i);
   const Eigen::Matrix3d R_GB = sim::q_GB(d).normalized().toRotationMatrix();
   ProprioceptiveInputs in;
-  in.v_GB_B = R_GB.transpose() * sim::v_GB_G(d);
-  in.w_GB_B = R_GB.transpose() * sim::w_GB_G(d);
+  const sim::BaseTwist twist = sim::BaseTwistInBase(d);
+  in.v_GB_B = twist.v_GB_B;
+  in.w_GB_B = twist.w_GB_B;
   in.g_B = R_GB.transpose() * Eigen::Vector3d(0, 0, -1);
   in.command = r.command;
   in.joint_pos_minus_default_rad = r.joint_pos_rel;
@@ -266,8 +267,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     r.last_joint_vel = r.joint_vel;
     ReadJointState(i);
     const Eigen::Matrix3d R_GB = sim::q_GB(d).normalized().toRotationMatrix();
-    const Eigen::Vector3d v_GB_B = R_GB.transpose() * sim::v_GB_G(d);
-    const Eigen::Vector3d w_GB_B = R_GB.transpose() * sim::w_GB_G(d);
+    const auto [v_GB_B, w_GB_B] = sim::BaseTwistInBase(d);
     if (!r.fixed_command && r.episode_step % resample_interval_steps_ == 0) ResampleCommand(i);
     if ((config_.commands.heading_command && !r.fixed_command) || r.track_heading) {
       const Eigen::Vector3d forward = R_GB.col(0);

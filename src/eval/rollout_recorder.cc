@@ -29,9 +29,8 @@ void RolloutRecorder::Record(const env::LocomotionEnv& env,
   for (int i = 0; i < num_robots_; ++i) {
     const sim::RobotData& d = env.batch().data(i);
     const Eigen::Quaterniond q = sim::q_GB(d).normalized();
-    const Eigen::Matrix3d R = q.toRotationMatrix();
-    const Eigen::Vector3d p = sim::p_GB_G(d), v = R.transpose() * sim::v_GB_G(d),
-                          w = R.transpose() * sim::w_GB_G(d);
+    const Eigen::Vector3d p = sim::p_GB_G(d);
+    const auto [v, w] = sim::BaseTwistInBase(d);
     p_GB_G_.insert(p_GB_G_.end(), {p.x(), p.y(), p.z()});
     q_GB_.insert(q_GB_.end(), {q.w(), q.x(), q.y(), q.z()});
     v_GB_B_.insert(v_GB_B_.end(), {v.x(), v.y(), v.z()});

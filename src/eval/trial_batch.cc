@@ -10,20 +10,6 @@
 #include "sim/robot_model.h"
 
 namespace mtac::eval {
-namespace {
-
-// The tile under a point, or -1.
-int TileAt(const terrain::TerrainMap& map, double x_m, double y_m) {
-  if (map.tiles.empty()) return -1;
-  const auto& b0 = map.tiles[0].bounds_m;
-  const int row = static_cast<int>(std::floor((x_m - b0[0]) / map.tile_length_m));
-  const int col = static_cast<int>(std::floor((y_m - b0[2]) / map.tile_width_m));
-  if (row < 0 || row >= map.num_rows || col < 0 || col >= map.num_cols) return -1;
-  return row * map.num_cols + col;
-}
-
-}  // namespace
-
 void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>& specs,
                    const std::vector<int>& indices, policy::PolicyDriver& driver,
                    std::shared_ptr<const terrain::TerrainMap> map,
@@ -111,8 +97,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
       const bool ended = dones[j] != 0;
       if (!ended) {
         const Eigen::Matrix3d R = sim::q_GB(d).normalized().toRotationMatrix();
-        const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d),
-                              w = R.transpose() * sim::w_GB_G(d);
+        const auto [v, w] = sim::BaseTwistInBase(d);
         const env::Command& cmd = applied[j];  // the command the policy acted on
         sum_vx[j] += std::abs(v.x() - cmd.lin_vel_x_mps);
         sum_vy[j] += std::abs(v.y());
@@ -141,7 +126,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
           s.joint_target_rad = joint_target.data();
           s.foot_contact = environment.foot_contacts(j).data();
           s.active_expert = static_cast<int8_t>(driver.active_expert(j));
-          const int tile = TileAt(*map, p.x(), p.y());
+          const int tile = terrain::TileAt(*map, p.x(), p.y());
           if (tile >= 0) {
             const auto it =
                 std::find(family_names.begin(), family_names.end(), map->tiles[tile].family);

@@ -22,6 +22,15 @@ const char* OutcomeName(TrialOutcome outcome) {
   return "unknown";
 }
 
+TrialOutcome JudgeCourseStep(const CourseLimits& limits, double x_m, double y_m, bool terminated,
+                             bool sim_failure) {
+  if (sim_failure) return TrialOutcome::kSimFailure;
+  if (terminated) return TrialOutcome::kFell;
+  if (x_m >= limits.finish_x_m) return TrialOutcome::kFinished;
+  if (y_m < limits.y_min_m || y_m > limits.y_max_m) return TrialOutcome::kLeftCourse;
+  return TrialOutcome::kRunning;
+}
+
 TrialJudge::TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s,
                        const StuckRule& stuck)
     : limits_(limits),
@@ -34,12 +43,11 @@ TrialJudge::TrialJudge(const CourseLimits& limits, long time_limit_steps, double
 TrialOutcome TrialJudge::Update(double x_m, double y_m, bool terminated, bool sim_failure) {
   if (decided()) return outcome_;
   ++steps_;
-  if (sim_failure) return outcome_ = TrialOutcome::kSimFailure;
-  if (terminated) return outcome_ = TrialOutcome::kFell;
   // The position after a termination is a reset state, so it is only taken from live steps.
-  last_x_m_ = x_m;
-  if (x_m >= limits_.finish_x_m) return outcome_ = TrialOutcome::kFinished;
-  if (y_m < limits_.y_min_m || y_m > limits_.y_max_m) return outcome_ = TrialOutcome::kLeftCourse;
+  if (!sim_failure && !terminated) last_x_m_ = x_m;
+  if (const TrialOutcome now = JudgeCourseStep(limits_, x_m, y_m, terminated, sim_failure);
+      now != TrialOutcome::kRunning)
+    return outcome_ = now;
   if (x_m >= best_x_m_ + stuck_.progress_m) {
     best_x_m_ = x_m;
     best_step_ = steps_;

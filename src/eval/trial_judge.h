@@ -35,6 +35,11 @@ struct StuckRule {
   double progress_m = 0.0;  // the forward gain that counts as progress
 };
 
+// Steps 1-4 of the rule for one control step, which need no history (train-high's episodes end
+// by them too, hrl/high_level_task.h): kRunning when none applies.
+TrialOutcome JudgeCourseStep(const CourseLimits& limits, double x_m, double y_m, bool terminated,
+                             bool sim_failure);
+
 class TrialJudge {
  public:
   TrialJudge(const CourseLimits& limits, long time_limit_steps, double dt_s,

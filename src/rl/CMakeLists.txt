@@ -16,6 +16,7 @@ add_library(mtac_rl STATIC
   ppo_shard.cc
   rollout_storage.cc
   training_log.cc
+  training_session.cc
   tasks/point_mass_env.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(mtac_rl PUBLIC mtac_core mtac_env_api Eigen3::Eigen Threads::Threads)

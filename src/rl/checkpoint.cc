@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/hdf5_file.h"
+#include "core/rng_io.h"
 #include "rl/activation.h"
 
 namespace mtac::rl {
@@ -37,13 +38,6 @@ void WriteTensors(h5::Writer& writer, const std::string& prefix, const ActorCrit
   }
 }
 
-void WriteRng(h5::Writer& writer, const std::string& group, const Rng& rng) {
-  const Rng::State& state = rng.state();
-  writer.WriteArray(group + "/state", state.data(), {4});
-  writer.WriteScalar(group + "/has_cached_normal", static_cast<uint8_t>(rng.has_cached_normal()));
-  writer.WriteScalar(group + "/cached_normal", rng.cached_normal());
-}
-
 // Reads an array and checks its dims, naming the file and dataset on a mismatch.
 template <class T>
 h5::Array<T> ReadChecked(const h5::Reader& reader, const std::string& name,
@@ -64,13 +58,6 @@ void ReadTensors(const h5::Reader& reader, const std::string& prefix, const Acto
     const h5::Array<float> array = ReadChecked<float>(reader, prefix + tensor.name, tensor.dims);
     std::copy(array.data.begin(), array.data.end(), flat + tensor.offset);
   }
-}
-
-void ReadRng(const h5::Reader& reader, const std::string& group, Rng& rng) {
-  const h5::Array<uint64_t> state = ReadChecked<uint64_t>(reader, group + "/state", {4});
-  rng.set_state({state.data[0], state.data[1], state.data[2], state.data[3]});
-  rng.set_cached_normal(reader.ReadScalar<uint8_t>(group + "/has_cached_normal") != 0,
-                        reader.ReadScalar<double>(group + "/cached_normal"));
 }
 
 void CheckNetwork(const h5::Reader& reader, const std::string& group, const Mlp& mlp) {

@@ -57,6 +57,16 @@ inline Eigen::Quaterniond q_GB(const RobotData& d) {
 }
 inline Vec3 w_GB_G(const RobotData& d) { return Vec3(d.u[0], d.u[1], d.u[2]); }
 inline Vec3 v_GB_G(const RobotData& d) { return Vec3(d.u[3], d.u[4], d.u[5]); }
+// The base's twist expressed in the base frame B: v_GB_B = R_GB^T v_GB_G, w_GB_B = R_GB^T w_GB_G
+// (the velocities the observations, rewards and evaluation measure).
+struct BaseTwist {
+  Vec3 v_GB_B;  // m/s
+  Vec3 w_GB_B;  // rad/s
+};
+inline BaseTwist BaseTwistInBase(const RobotData& d) {
+  const Eigen::Matrix3d R_GB = q_GB(d).normalized().toRotationMatrix();
+  return {R_GB.transpose() * v_GB_G(d), R_GB.transpose() * w_GB_G(d)};
+}
 inline double JointPos(const RobotModel& m, const RobotData& d, int dof) {
   return d.q[RobotModel::kQBase + m.dof_joint[dof]];
 }

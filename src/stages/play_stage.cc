@@ -115,8 +115,7 @@ PlaySummary RunPlay(const PlayOptions& o) {
         continue;
       }
       const sim::RobotData& d = environment.batch().data(i);
-      const Eigen::Matrix3d R = sim::q_GB(d).normalized().toRotationMatrix();
-      const Eigen::Vector3d v = R.transpose() * sim::v_GB_G(d), w = R.transpose() * sim::w_GB_G(d);
+      const auto [v, w] = sim::BaseTwistInBase(d);
       sum_vx += std::abs(v.x() - command.lin_vel_x_mps);
       sum_v += std::hypot(v.x() - command.lin_vel_x_mps, v.y() - command.lin_vel_y_mps);
       sum_w += std::abs(w.z() - applied[i].ang_vel_yaw_rad_per_s);

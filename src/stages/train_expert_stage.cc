@@ -12,7 +12,7 @@
 #include "policy/policy_file.h"
 #include "rl/checkpoint.h"
 #include "rl/on_policy_runner.h"
-#include "rl/training_log.h"
+#include "rl/training_session.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "stages/train_expert_continuation.h"
@@ -91,20 +91,6 @@ std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistic
   return row;
 }
 
-std::string Clock(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  return buffer;
-}
-
-std::filesystem::path CsvPathFor(const std::filesystem::path& policy) {
-  std::filesystem::path csv = policy;
-  csv.replace_extension();
-  csv += "_log.csv";
-  return csv;
-}
-
 // The stored run must be one that `config` continues (stages/train_expert_continuation.h).
 void CheckResumable(const h5::Reader& reader, const policy::TrainExpertConfig& config) {
   if (const std::string problem = ResumeProblem(reader, config); !problem.empty())
@@ -153,24 +139,50 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
 
   env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
   rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
-  rl::TrainingLog log(LogColumns(environment.num_terrain_levels()));
-  double wall_offset_s = 0.0;
+  rl::TrainingSession session(LogColumns(environment.num_terrain_levels()),
+                              {options.out, config.train.max_iterations, config.train.save_interval,
+                               options.stop, options.quiet},
+                              start);
   if (resume_from) {
     rl::ReadLearnerState(*resume_from, runner);
     environment.LoadState(*resume_from, "/env_state");
     // The per-level curriculum counts were added on 2026-12-17: a run from before resumes with
     // them unknown (NaN) for its earlier iterations.
-    log.Read(*resume_from, "/log", [](const std::string& column) {
+    session.Resume(*resume_from, runner.iteration(), [](const std::string& column) {
       return column.starts_with("level_episodes_") || column.starts_with("level_falls_") ||
              column.starts_with("level_promotions_") || column.starts_with("level_demotions_");
     });
-    log.Truncate(static_cast<size_t>(runner.iteration()));
-    if (log.num_rows() > 0) wall_offset_s = log.column("wall_time_s").back();
     resume_from.reset();
   }
 
-  const auto save = [&](bool complete) {
-    h5::Writer w(options.out);
+  rl::TrainingSteps steps;
+  steps.iteration = [&] { return runner.iteration(); };
+  env::EnvStatistics last_statistics;
+  rl::IterationStats last_iteration;
+  steps.run_iteration = [&] {
+    // The scales of the iteration about to run (its number in the log is iteration() + 1); a
+    // function of the iteration alone, so that a resumed run continues the same schedule.
+    environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
+    last_iteration = runner.RunIteration();
+    last_statistics = environment.TakeStatistics();
+    return LogRow(last_iteration, last_statistics, environment.dt_s(), config.env.num_envs,
+                  session.wall_time_s());
+  };
+  steps.progress = [&](const std::vector<double>& row) {
+    const rl::IterationStats& it = last_iteration;
+    char line[512];
+    std::snprintf(line, sizeof(line),
+                  "%s it %lld/%d | reward/step %.4f | return %.2f | len %.0f | level %.2f | "
+                  "v_err %.3f m/s | falls %.3f | swing %.2f s | sim fail %ld | kl %.4f lr %.1e "
+                  "std %.3f | %.0f steps/s",
+                  config.name.c_str(), static_cast<long long>(it.iteration),
+                  config.train.max_iterations, row[1], it.mean_episode_return,
+                  it.mean_episode_length, row[4], row[5], row[8], row[9],
+                  last_statistics.num_sim_failures, it.update.mean_kl, it.update.learning_rate,
+                  it.mean_action_std, it.steps_per_s);
+    return std::string(line);
+  };
+  steps.save = [&](h5::Writer& w, bool complete) {
     WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete, runner.iteration()));
     w.SetAttribute("/", "name", config.name);
     WriteConfigRecipe(w, options.recipe);
@@ -178,57 +190,19 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
     w.SetAttribute("/", "joint_names", model->config.joint_names);
     rl::WriteLearnerState(runner, w);
-    log.Write(w, "/log");
     environment.SaveState(w, "/env_state");
-    w.Commit();
-    log.WriteCsv(CsvPathFor(options.out));
   };
+  const rl::TrainingOutcome outcome = session.Run(steps);
 
   TrainExpertSummary summary;
-  const int64_t first = runner.iteration();
-  const auto session_start = std::chrono::steady_clock::now();
-  while (runner.iteration() < config.train.max_iterations) {
-    // The scales of the iteration about to run (its number in the log is iteration() + 1); a
-    // function of the iteration alone, so that a resumed run continues the same schedule.
-    environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
-    const rl::IterationStats it = runner.RunIteration();
-    const env::EnvStatistics s = environment.TakeStatistics();
-    const double wall =
-        wall_offset_s +
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::vector<double> row = LogRow(it, s, environment.dt_s(), config.env.num_envs, wall);
-    log.Append(row);
-    summary.final_mean_reward = row[1];
-    summary.final_terrain_level = row[4];
-    summary.final_lin_vel_error_mps = row[5];
-    const bool last = runner.iteration() >= config.train.max_iterations;
-    const bool stop = options.stop && options.stop->load();
-    if (!options.quiet) {
-      const double session =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
-      const double per_iteration = session / static_cast<double>(runner.iteration() - first);
-      std::printf(
-          "%s it %lld/%d | reward/step %.4f | return %.2f | len %.0f | level %.2f | v_err %.3f m/s "
-          "| "
-          "falls %.3f | swing %.2f s | sim fail %ld | kl %.4f lr %.1e std %.3f | %.0f steps/s | %s "
-          "elapsed, ETA "
-          "%s\n",
-          config.name.c_str(), static_cast<long long>(it.iteration), config.train.max_iterations,
-          row[1], it.mean_episode_return, it.mean_episode_length, row[4], row[5], row[8], row[9],
-          s.num_sim_failures, it.update.mean_kl, it.update.learning_rate, it.mean_action_std,
-          it.steps_per_s, Clock(wall).c_str(),
-          Clock(per_iteration * (config.train.max_iterations - runner.iteration())).c_str());
-      std::fflush(stdout);
-    }
-    if (last || stop || runner.iteration() % config.train.save_interval == 0) save(last);
-    if (stop && !last) {
-      summary.interrupted = true;
-      break;
-    }
+  if (!outcome.last_row.empty()) {
+    summary.final_mean_reward = outcome.last_row[1];
+    summary.final_terrain_level = outcome.last_row[4];
+    summary.final_lin_vel_error_mps = outcome.last_row[5];
   }
-  summary.iterations_done = runner.iteration();
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.interrupted = outcome.interrupted;
+  summary.iterations_done = outcome.iterations_done;
+  summary.wall_time_s = outcome.wall_time_s;
   return summary;
 }
 

@@ -1,5 +1,7 @@
 #include "terrain/terrain_file.h"
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
@@ -26,6 +28,15 @@ std::vector<double> Flatten(const Rows& rows, F get) {
 }
 
 }  // namespace
+
+int TileAt(const TerrainMap& map, double x_m, double y_m) {
+  if (map.tiles.empty()) return -1;
+  const auto& b0 = map.tiles[0].bounds_m;
+  const int row = static_cast<int>(std::floor((x_m - b0[0]) / map.tile_length_m));
+  const int col = static_cast<int>(std::floor((y_m - b0[2]) / map.tile_width_m));
+  if (row < 0 || row >= map.num_rows || col < 0 || col >= map.num_cols) return -1;
+  return row * map.num_cols + col;
+}
 
 ArtifactHeader TerrainHeader(const std::string& config_yaml, uint64_t seed, int generator_version) {
   ArtifactHeader h{kTerrainSchema,

@@ -56,6 +56,9 @@ struct TerrainMap {
   std::vector<Course> courses;  // empty for curricula
 };
 
+// The index into map.tiles of the tile under (x_m, y_m) in G, or -1 outside every tile.
+int TileAt(const TerrainMap& map, double x_m, double y_m);
+
 // The provenance header of a terrain artifact made from this config (for stage skipping).
 // `generator_version` (TerrainGeneratorVersion) enters the identity when above 1, so a generator
 // change for one kind of terrain makes only those files stale.
