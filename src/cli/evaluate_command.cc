@@ -6,6 +6,7 @@
 
 #include "cli/config_options.h"
 #include "core/up_to_date.h"
+#include "eval/evaluation_file.h"
 #include "stages/evaluate_stage.h"
 
 namespace mtac::cli {
@@ -39,9 +40,8 @@ void AddEvaluateCommand(CLI::App& app) {
                                    : options->out;
     run.num_threads = options->threads;
     run.quiet = options->quiet;
-    if (!options->force &&
-        CheckFreshness(run.out, stages::EvaluateHeader(config, yaml)).freshness ==
-            Freshness::kUpToDate) {
+    if (!options->force && CheckFreshness(run.out, eval::EvaluateHeader(config, yaml)).freshness ==
+                               Freshness::kUpToDate) {
       std::printf("evaluate: %s is up to date\n", run.out.c_str());
       return;
     }

@@ -8,7 +8,8 @@
 
 #include "cli/config_options.h"
 #include "cli/training_freshness.h"
-#include "stages/train_expert_continuation.h"
+#include "policy/policy_file.h"
+#include "policy/train_expert_continuation.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
@@ -56,12 +57,12 @@ void AddTrainExpertCommand(CLI::App& app) {
     if (!options->resume && !options->force) {
       const TrainingStart start = DecideTrainingStart(
           "train-expert", run.out,
-          stages::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
+          policy::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
           config.train.max_iterations);
       if (start == TrainingStart::kSkip) return;
       run.resume = start == TrainingStart::kResume;
       if (start == TrainingStart::kFromScratch && std::filesystem::exists(run.out)) {
-        const std::string problem = stages::StoredRunProblem(run.out, config);
+        const std::string problem = policy::StoredRunProblem(run.out, config);
         if (problem.empty()) {
           std::printf(
               "train-expert: %s is a run this config continues (only its budget or later "

@@ -8,6 +8,7 @@
 
 #include "cli/config_options.h"
 #include "cli/training_freshness.h"
+#include "hrl/high_policy_file.h"
 #include "stages/train_high_stage.h"
 
 namespace mtac::cli {
@@ -54,7 +55,7 @@ void AddTrainHighCommand(CLI::App& app) {
     if (!options->resume && !options->force) {
       const TrainingStart start = DecideTrainingStart(
           "train-high", run.out,
-          stages::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
+          hrl::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
           config.train.max_iterations);
       if (start == TrainingStart::kSkip) return;
       run.resume = start == TrainingStart::kResume;

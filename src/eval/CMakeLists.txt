@@ -1,6 +1,7 @@
 # mtac::eval: the evaluation protocol: sweep config, trial plans, the completion rule, trial
 # batches run with a PolicyDriver, recorded rollouts, statistics and the paper's reported numbers.
 add_library(mtac_eval STATIC
+  evaluation_file.cc
   paper_results.cc
   rollout_recorder.cc
   sign_test.cc

@@ -1,11 +1,13 @@
 #include "hrl/high_policy_file.h"
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "core/sha256.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
+#include "sim/math_environment.h"
 
 namespace mtac::hrl {
 
@@ -44,6 +46,27 @@ LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
   rl::ReadPolicyParameters(reader, *policy.model);
   policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
   return policy;
+}
+
+ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+                               bool complete, int64_t iteration) {
+  ArtifactHeader h{kHighPolicySchema,
+                   kHighPolicySchemaVersion,
+                   "train-high",
+                   kTrainHighStageVersion,
+                   config_yaml,
+                   config.seed,
+                   {}};
+  for (const std::string& e : config.experts) h.inputs.emplace_back(e);
+  for (const std::string& f : config.episodes.terrain_files)
+    if (f != "plane") h.inputs.emplace_back(f);
+  TrainHighConfig identity = config;
+  identity.train = {};
+  h.identity_yaml = config::ToYaml(identity);
+  h.complete = complete;
+  h.progress = iteration;
+  sim::StampMathEnvironment(h);
+  return h;
 }
 
 }  // namespace mtac::hrl

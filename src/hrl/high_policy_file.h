@@ -8,7 +8,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
+#include "core/provenance.h"
 #include "hrl/expert_set.h"
 #include "hrl/train_high_config.h"
 #include "rl/actor_critic.h"
@@ -33,5 +35,11 @@ struct LoadedHighPolicy {
 // Reads a high-level policy and its experts; errors name the file: wrong schema, an expert file
 // missing, changed since training (SHA-256) or incompatible.
 LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path);
+
+// The provenance header of the high-level policy this config trains (inputs: the expert files,
+// then the terrain files). train.* is not part of its identity, so a finished run can be
+// extended by resuming it with a larger max_iterations.
+ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string& config_yaml,
+                               bool complete, int64_t iteration);
 
 }  // namespace mtac::hrl

@@ -2,10 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/config.h"
 #include "core/hdf5_file.h"
 #include "env/observations.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
+#include "sim/math_environment.h"
 
 namespace mtac::policy {
 
@@ -30,6 +32,26 @@ LoadedPolicy LoadPolicy(const std::filesystem::path& path) {
   rl::ReadPolicyParameters(reader, *policy.model);
   policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
   return policy;
+}
+
+ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
+                                 bool complete, int64_t iteration) {
+  ArtifactHeader h{kPolicySchema,
+                   kPolicySchemaVersion,
+                   "train-expert",
+                   kTrainExpertStageVersion,
+                   config_yaml,
+                   config.seed,
+                   {}};
+  h.inputs.push_back(config.sim.urdf);
+  if (config.env.terrain.file != "plane") h.inputs.push_back(config.env.terrain.file);
+  TrainExpertConfig identity = config;
+  identity.train = {};
+  h.identity_yaml = config::ToYaml(identity);
+  h.complete = complete;
+  h.progress = iteration;
+  sim::StampMathEnvironment(h);
+  return h;
 }
 
 }  // namespace mtac::policy

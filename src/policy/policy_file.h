@@ -32,4 +32,10 @@ struct LoadedPolicy {
 // Reads a policy file; errors name the file (wrong schema, truncated, missing dataset).
 LoadedPolicy LoadPolicy(const std::filesystem::path& path);
 
+// The provenance header of the policy file this config trains (inputs: the URDF, then the terrain
+// file). train.* is not part of its identity, so a finished run can be extended by resuming it
+// with a larger max_iterations.
+ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,
+                                 bool complete, int64_t iteration);
+
 }  // namespace mtac::policy

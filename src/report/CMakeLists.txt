@@ -3,6 +3,7 @@
 # evaluation plots (gnuplot) and the README.
 add_library(mtac_report STATIC
   curriculum_table.cc
+  gait_diagram.cc
   gnuplot.cc
   high_level_training_plots.cc
   paired_comparison.cc

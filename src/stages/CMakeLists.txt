@@ -4,7 +4,6 @@ add_library(mtac_stages STATIC
   play_stage.cc
   report_stage.cc
   terrain_stage.cc
-  train_expert_continuation.cc
   train_expert_stage.cc
   train_high_stage.cc)
 target_link_libraries(mtac_stages PUBLIC mtac_core mtac_terrain mtac_sim mtac_env mtac_rl

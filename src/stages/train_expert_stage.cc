@@ -9,116 +9,27 @@
 #include "core/provenance.h"
 #include "env/locomotion_env.h"
 #include "env/reward_schedule.h"
+#include "policy/expert_training_log.h"
 #include "policy/policy_file.h"
+#include "policy/train_expert_continuation.h"
 #include "rl/checkpoint.h"
 #include "rl/on_policy_runner.h"
 #include "rl/training_session.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
-#include "stages/train_expert_continuation.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
 namespace {
 
-std::vector<std::string> LogColumns(int num_levels) {
-  std::vector<std::string> columns = {"iteration",
-                                      "mean_step_reward",
-                                      "mean_episode_return",
-                                      "mean_episode_length",
-                                      "terrain_level",
-                                      "lin_vel_error_mps",
-                                      "yaw_rate_error_rad_per_s",
-                                      "joint_target_error_rad",
-                                      "fall_rate",
-                                      "mean_swing_time_s",
-                                      "touchdowns_per_robot_s",
-                                      "surrogate_loss",
-                                      "value_loss",
-                                      "entropy",
-                                      "kl",
-                                      "learning_rate",
-                                      "action_std",
-                                      "collection_time_s",
-                                      "learning_time_s",
-                                      "steps_per_s",
-                                      "wall_time_s",
-                                      "sim_failures"};
-  for (int t = 0; t < env::kNumRewardTerms; ++t)
-    columns.push_back("reward_" + std::string(env::RewardTermName(t)));
-  for (int l = 0; l < num_levels; ++l) columns.push_back("level_fraction_" + std::to_string(l));
-  // Curriculum episodes ended per level in this iteration, and of those falls, promotions and
-  // demotions (counts; the training report sums them over the last iterations).
-  for (const char* what :
-       {"level_episodes_", "level_falls_", "level_promotions_", "level_demotions_"})
-    for (int l = 0; l < num_levels; ++l) columns.push_back(what + std::to_string(l));
-  return columns;
-}
-
-std::vector<double> LogRow(const rl::IterationStats& it, const env::EnvStatistics& s, double dt_s,
-                           int num_envs, double wall_time_s) {
-  const double steps = std::max<long>(s.num_steps, 1);
-  const double episodes = std::max<long>(s.num_episodes, 1);
-  std::vector<double> row = {static_cast<double>(it.iteration),
-                             s.sum_reward / steps,
-                             it.mean_episode_return,
-                             it.mean_episode_length,
-                             s.sum_terrain_level / steps,
-                             s.sum_lin_vel_error_mps / steps,
-                             s.sum_yaw_rate_error_rad_per_s / steps,
-                             s.sum_joint_target_error_rad / steps,
-                             s.num_episodes ? s.num_terminations / episodes : 0.0,
-                             s.num_first_contacts ? s.sum_swing_time_s / s.num_first_contacts : 0.0,
-                             s.num_first_contacts / (steps * dt_s),
-                             it.update.mean_surrogate_loss,
-                             it.update.mean_value_loss,
-                             it.update.mean_entropy,
-                             it.update.mean_kl,
-                             it.update.learning_rate,
-                             it.mean_action_std,
-                             it.collection_time_s,
-                             it.learning_time_s,
-                             it.steps_per_s,
-                             wall_time_s,
-                             static_cast<double>(s.num_sim_failures)};
-  (void)num_envs;
-  for (int t = 0; t < env::kNumRewardTerms; ++t)
-    row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
-  for (long count : s.level_counts) row.push_back(count / steps);
-  for (const auto* counts :
-       {&s.level_episodes, &s.level_falls, &s.level_promotions, &s.level_demotions})
-    for (long count : *counts) row.push_back(static_cast<double>(count));
-  return row;
-}
-
-// The stored run must be one that `config` continues (stages/train_expert_continuation.h).
+// The stored run must be one that `config` continues (policy/train_expert_continuation.h).
 void CheckResumable(const h5::Reader& reader, const policy::TrainExpertConfig& config) {
-  if (const std::string problem = ResumeProblem(reader, config); !problem.empty())
+  if (const std::string problem = policy::ResumeProblem(reader, config); !problem.empty())
     throw Error(reader.path().string() + ": cannot resume: " + problem +
                 "; run without --resume to start again");
 }
 
 }  // namespace
-
-ArtifactHeader TrainExpertHeader(const policy::TrainExpertConfig& config,
-                                 const std::string& config_yaml, bool complete, int64_t iteration) {
-  ArtifactHeader h{policy::kPolicySchema,
-                   policy::kPolicySchemaVersion,
-                   "train-expert",
-                   policy::kTrainExpertStageVersion,
-                   config_yaml,
-                   config.seed,
-                   {}};
-  h.inputs.push_back(config.sim.urdf);
-  if (config.env.terrain.file != "plane") h.inputs.push_back(config.env.terrain.file);
-  policy::TrainExpertConfig identity = config;
-  identity.train = {};
-  h.identity_yaml = config::ToYaml(identity);
-  h.complete = complete;
-  h.progress = iteration;
-  sim::StampMathEnvironment(h);
-  return h;
-}
 
 TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                                   const std::string& config_yaml,
@@ -139,7 +50,7 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
 
   env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
   rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
-  rl::TrainingSession session(LogColumns(environment.num_terrain_levels()),
+  rl::TrainingSession session(policy::ExpertLogColumns(environment.num_terrain_levels()),
                               {options.out, config.train.max_iterations, config.train.save_interval,
                                options.stop, options.quiet},
                               start);
@@ -165,8 +76,8 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     last_iteration = runner.RunIteration();
     last_statistics = environment.TakeStatistics();
-    return LogRow(last_iteration, last_statistics, environment.dt_s(), config.env.num_envs,
-                  session.wall_time_s());
+    return policy::ExpertLogRow(last_iteration, last_statistics, environment.dt_s(),
+                                config.env.num_envs, session.wall_time_s());
   };
   steps.progress = [&](const std::vector<double>& row) {
     const rl::IterationStats& it = last_iteration;

@@ -15,7 +15,7 @@ namespace mtac::stages {
 
 struct TrainExpertOptions {
   std::filesystem::path out;  // the policy file
-  // Continue from `out`, a run that this config continues (stages/train_expert_continuation.h).
+  // Continue from `out`, a run that this config continues (policy/train_expert_continuation.h).
   bool resume = false;
   int num_threads = 2;                      // results do not depend on it
   bool quiet = false;                       // no progress lines
@@ -35,8 +35,6 @@ struct TrainExpertSummary {
 // The provenance header of the policy file this config trains (inputs: the robot's URDF and the
 // terrain file). The training budget (train.*) is not part of its identity, so a finished run can
 // be extended by resuming it with a larger max_iterations.
-ArtifactHeader TrainExpertHeader(const policy::TrainExpertConfig& config,
-                                 const std::string& config_yaml, bool complete, int64_t iteration);
 
 TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                                   const std::string& config_yaml,

@@ -27,27 +27,6 @@ void CheckResumable(const h5::Reader& reader, const hrl::TrainHighConfig& config
 
 }  // namespace
 
-ArtifactHeader TrainHighHeader(const hrl::TrainHighConfig& config, const std::string& config_yaml,
-                               bool complete, int64_t iteration) {
-  ArtifactHeader h{hrl::kHighPolicySchema,
-                   hrl::kHighPolicySchemaVersion,
-                   "train-high",
-                   hrl::kTrainHighStageVersion,
-                   config_yaml,
-                   config.seed,
-                   {}};
-  for (const std::string& e : config.experts) h.inputs.emplace_back(e);
-  for (const std::string& f : config.episodes.terrain_files)
-    if (f != "plane") h.inputs.emplace_back(f);
-  hrl::TrainHighConfig identity = config;
-  identity.train = {};
-  h.identity_yaml = config::ToYaml(identity);
-  h.complete = complete;
-  h.progress = iteration;
-  sim::StampMathEnvironment(h);
-  return h;
-}
-
 TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options) {
   const auto start = std::chrono::steady_clock::now();

@@ -40,12 +40,6 @@ struct TrainHighSummary {
   std::vector<double> final_expert_shares;  // share of control steps per expert, last iteration
 };
 
-// The provenance header of the high-level policy this config trains (inputs: the expert files,
-// then the terrain files). train.* is not part of its identity, so a finished run can be
-// extended by resuming it with a larger max_iterations.
-ArtifactHeader TrainHighHeader(const hrl::TrainHighConfig& config, const std::string& config_yaml,
-                               bool complete, int64_t iteration);
-
 TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options);
 

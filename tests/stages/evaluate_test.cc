@@ -1,6 +1,7 @@
 // mtac evaluate on tiny policies and smoke-sized evaluation rows: the per-trial table and the
 // rollouts it writes, independence from the thread count, and bad sweeps failing before any trial.
 
+#include "eval/evaluation_file.h"
 #include "stages/evaluate_stage.h"
 
 #include <catch2/catch.hpp>
@@ -91,7 +92,7 @@ TEST_CASE("evaluate writes one row per trial and each trial's rollout", "[stages
   const EvaluateSummary s = RunEvaluate(sweep, mtac::config::ToYaml(sweep), o);
   // 2 policies x 2 types x 2 scales x 1 speed x 2 trials.
   REQUIRE(s.num_trials == 16);
-  const auto r = mtac::h5::Reader::OpenArtifact(o.out, kEvaluationSchema, 1);
+  const auto r = mtac::h5::Reader::OpenArtifact(o.out, mtac::eval::kEvaluationSchema, 1);
   CHECK(r.ReadStrings("/policies/label") == std::vector<std::string>{"MTAC", "Generalized PPO"});
   const auto policy = r.ReadArray<int32_t>("/trials/policy").data;
   const auto type = r.ReadStrings("/trials/terrain_type");

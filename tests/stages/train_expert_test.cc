@@ -14,7 +14,7 @@
 #include "core/provenance.h"
 #include "core/up_to_date.h"
 #include "policy/policy_file.h"
-#include "stages/train_expert_continuation.h"
+#include "policy/train_expert_continuation.h"
 #include "test_util.h"
 
 using namespace mtac::stages;

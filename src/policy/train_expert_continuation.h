@@ -11,21 +11,20 @@
 #include "core/hdf5_file.h"
 #include "policy/train_expert_config.h"
 
-namespace mtac::stages {
+namespace mtac::policy {
 
 // "" when `config` continues a run of `stored` that has done `iterations_done` iterations, else
 // why not (one line).
-std::string ContinuationProblem(const policy::TrainExpertConfig& stored,
-                                const policy::TrainExpertConfig& config, long iterations_done);
+std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
+                                long iterations_done);
 
 // "" when the policy file open in `reader` holds a run that `config` continues: current for its
 // own config (same stage and schema versions, same input files) and trained with a config that
 // `config` continues (ContinuationProblem). Else why not, in one line.
-std::string ResumeProblem(const h5::Reader& reader, const policy::TrainExpertConfig& config);
+std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config);
 
 // As ResumeProblem for the file `out`, which must also be fewer than config.train.max_iterations
 // iterations long (something left to train).
-std::string StoredRunProblem(const std::filesystem::path& out,
-                             const policy::TrainExpertConfig& config);
+std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config);
 
-}  // namespace mtac::stages
+}  // namespace mtac::policy

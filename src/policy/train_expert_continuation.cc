@@ -1,4 +1,4 @@
-#include "stages/train_expert_continuation.h"
+#include "policy/train_expert_continuation.h"
 
 #include "core/config.h"
 #include "core/error.h"
@@ -6,13 +6,13 @@
 #include "core/up_to_date.h"
 #include "core/yaml_difference.h"
 #include "env/rewards.h"
-#include "stages/train_expert_stage.h"
+#include "policy/policy_file.h"
 
-namespace mtac::stages {
+namespace mtac::policy {
 
-std::string ContinuationProblem(const policy::TrainExpertConfig& stored,
-                                const policy::TrainExpertConfig& config, long iterations_done) {
-  policy::TrainExpertConfig same = stored;
+std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpertConfig& config,
+                                long iterations_done) {
+  TrainExpertConfig same = stored;
   same.train = config.train;
   same.reward_schedule = config.reward_schedule;
   same.only_positive_rewards_until_iteration = config.only_positive_rewards_until_iteration;
@@ -36,9 +36,9 @@ std::string ContinuationProblem(const policy::TrainExpertConfig& stored,
   return "";
 }
 
-std::string ResumeProblem(const h5::Reader& reader, const policy::TrainExpertConfig& config) {
+std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config) {
   const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
-  const policy::TrainExpertConfig stored = config::LoadFromText<policy::TrainExpertConfig>(
+  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
       stored_yaml, reader.path().string() + ": config_yaml");
   // The file must be current for its own config: same stage and schema versions, same inputs.
   const FreshnessCheck own =
@@ -48,8 +48,7 @@ std::string ResumeProblem(const h5::Reader& reader, const policy::TrainExpertCon
   return ContinuationProblem(stored, config, reader.ReadScalar<int64_t>("/progress/iteration"));
 }
 
-std::string StoredRunProblem(const std::filesystem::path& out,
-                             const policy::TrainExpertConfig& config) {
+std::string StoredRunProblem(const std::filesystem::path& out, const TrainExpertConfig& config) {
   if (!std::filesystem::exists(out)) return "no such file";
   try {
     const h5::Reader reader(out);
@@ -63,4 +62,4 @@ std::string StoredRunProblem(const std::filesystem::path& out,
   }
 }
 
-}  // namespace mtac::stages
+}  // namespace mtac::policy

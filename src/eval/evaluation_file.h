@@ -1,0 +1,50 @@
+#pragma once
+// The evaluation file (schema "mtac.evaluation", docs/artifacts.md): the sweep's provenance, its
+// policies, one row per trial in plan order under /trials, and the trials' rollouts concatenated
+// in the same order under /rollouts. Also which files a sweep reads.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "eval/sweep_config.h"
+#include "eval/trial_batch.h"
+#include "eval/trial_plan.h"
+#include "sim/robot_model.h"
+#include "terrain/terrain_file.h"
+
+namespace mtac::eval {
+
+inline constexpr char kEvaluationSchema[] = "mtac.evaluation";
+inline constexpr int64_t kEvaluationSchemaVersion = 1;
+// 2: commands logged as observed; 3: NaN tracking errors for a trial without a live step; 4:
+// independent keyed trials, `stuck`, the banded test map
+inline constexpr int64_t kEvaluateStageVersion = 4;
+
+// Whether the sweep runs evaluation rows / the test map at all.
+bool RowsUsed(const SweepConfig& c);
+bool TestMapUsed(const SweepConfig& c);
+// Policy files in the order of the trial plan, without repeats.
+std::vector<std::string> SweepPolicyFiles(const SweepConfig& config);
+// Terrain files the sweep runs on, sorted.
+std::vector<std::string> SweepTerrainFiles(const SweepConfig& config);
+
+// The provenance header of the evaluation file of `config` (inputs: its policy files, then its
+// terrain files).
+ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& config_yaml);
+
+// Writes the provenance, /policies, /trials and /rollouts: results[i] is the result of specs[i];
+// `maps` holds the specs' terrain files; `model` the robot all policies share, `control_dt_s` its
+// control period; `family_names` indexes the rollouts' terrain_family, `expert_names` their
+// active_expert.
+void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string& config_yaml,
+                     const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
+                     const std::map<std::string, std::shared_ptr<const terrain::TerrainMap>>& maps,
+                     const sim::RobotModel& model, double control_dt_s,
+                     const std::vector<std::string>& family_names,
+                     const std::vector<std::string>& expert_names);
+
+}  // namespace mtac::eval
