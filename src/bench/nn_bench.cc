@@ -63,12 +63,12 @@ rl::PpoConfig NetConfig(const std::vector<int>& hidden, int max_threads) {
 void FillRollout(rl::Ppo& ppo, uint64_t seed) {
   rl::RolloutStorage& storage = ppo.storage();
   Rng rng = MakeRng(seed, "nn_bench_rollout");
-  for (float& v : storage.observations_) v = static_cast<float>(rng.Normal());
-  for (float& v : storage.last_observations_) v = static_cast<float>(rng.Normal());
+  for (float& v : storage.observations) v = static_cast<float>(rng.Normal());
+  for (float& v : storage.last_observations) v = static_cast<float>(rng.Normal());
   for (int t = 0; t < storage.num_steps(); ++t) ppo.Act(t);
   for (int64_t k = 0; k < storage.num_transitions(); ++k) {
-    storage.rewards_[k] = static_cast<float>(rng.Normal());
-    storage.dones_[k] = rng.Uniform01() < 0.02 ? 1 : 0;
+    storage.rewards[k] = static_cast<float>(rng.Normal());
+    storage.dones[k] = rng.Uniform01() < 0.02 ? 1 : 0;
   }
   ppo.ComputeReturns();
 }

@@ -44,7 +44,7 @@ rl::MinibatchLoss CategoricalPpoUpdate::ComputeGradient(const rl::Ppo& ppo, cons
   model.critic().Forward(model.params(), obs, critic_ws_);
   std::fill(gradient_.begin(), gradient_.end(), 0.0f);
   const std::span<const float> std(model.action_std(), act_size);
-  const std::span<const float> std_old(s.action_std_);
+  const std::span<const float> std_old(s.action_std);
   const double weight = 1.0 / count;
   double d_std = 0.0;  // d loss / d s of the duration output
   rl::MinibatchLoss loss;
@@ -55,11 +55,11 @@ rl::MinibatchLoss CategoricalPpoUpdate::ComputeGradient(const rl::Ppo& ppo, cons
                                      act_size);
     const std::span<const float> action(s.action(row), act_size);
     const double log_prob = CategoricalLogProb(action, out, std, E);
-    const double ratio = std::exp(log_prob - s.log_probs_[row]);
+    const double ratio = std::exp(log_prob - s.log_probs[row]);
     const rl::LossTerm surrogate =
-        rl::ClippedSurrogate(ratio, s.advantages_[row], config.clip_param);
+        rl::ClippedSurrogate(ratio, s.advantages[row], config.clip_param);
     const double value = critic_ws_.output()(r, 0);
-    const rl::LossTerm value_term = rl::ValueLoss(value, s.values_[row], s.returns_[row],
+    const rl::LossTerm value_term = rl::ValueLoss(value, s.values[row], s.returns[row],
                                                   config.clip_param, config.use_clipped_value_loss);
     loss.surrogate += weight * surrogate.loss;
     loss.value += weight * value_term.loss;

@@ -136,8 +136,8 @@ void HighLevelTrainer::StartEpisode(Group& g, int local) {
 void HighLevelTrainer::FinishTransition(RobotState& r, int robot, bool done, float next_value) {
   if (r.row < 0) return;
   rl::RolloutStorage& s = ppo_->storage();
-  s.rewards_[r.row] = static_cast<float>(r.reward_sum);
-  s.dones_[r.row] = done;
+  s.rewards[r.row] = static_cast<float>(r.reward_sum);
+  s.dones[r.row] = done;
   durations_[r.row] = r.duration_steps;
   ++r.recorded;
   if (r.recorded == s.num_steps()) last_values_[robot] = done ? 0.0f : next_value;
@@ -185,8 +185,8 @@ void HighLevelTrainer::DecideDue(Group& g, IterationCounts& counts) {
                 batch_obs_.begin() + static_cast<size_t>(r + 1) * obs_size, s.observation(st.row));
       std::copy(batch_action_.begin(), batch_action_.end(), s.action(st.row));
       for (int k = 0; k < act_size; ++k) s.action_mean(st.row)[k] = means(r, k);
-      s.values_[st.row] = value;
-      s.log_probs_[st.row] = static_cast<float>(
+      s.values[st.row] = value;
+      s.log_probs[st.row] = static_cast<float>(
           categorical_
               ? CategoricalLogProb(batch_action_,
                                    std::span<const float>(s.action_mean(st.row), act_size),
@@ -274,7 +274,7 @@ void HighLevelTrainer::BootstrapTimeOuts() {
   const rl::ConstMatrixMap values = critic_ws_.output();
   rl::RolloutStorage& s = ppo_->storage();
   for (int k = 0; k < n; ++k)
-    s.rewards_[cut_decisions_[k].row] +=
+    s.rewards[cut_decisions_[k].row] +=
         static_cast<float>(cut_decisions_[k].discount * values(k, 0));
   cut_decisions_.clear();
 }
@@ -331,19 +331,19 @@ std::vector<double> HighLevelTrainer::RunIteration(
   rl::RolloutStorage& s = ppo_->storage();
   if (on_rollout) on_rollout(s);
   std::copy(ppo_->model().action_std(), ppo_->model().action_std() + s.action_size(),
-            s.action_std_.begin());
+            s.action_std.begin());
   SemiMdpGaeInputs in;
   in.num_decisions = K;
   in.num_envs = num_robots_;
-  in.rewards = s.rewards_.data();
+  in.rewards = s.rewards.data();
   in.durations = durations_.data();
-  in.dones = s.dones_.data();
-  in.values = s.values_.data();
+  in.dones = s.dones.data();
+  in.values = s.values.data();
   in.last_values = last_values_.data();
   in.gamma = config_.ppo.gamma;
   in.lam = config_.ppo.lam;
-  ComputeSemiMdpGae(in, s.advantages_.data(), s.returns_.data());
-  rl::NormalizeAdvantages(s.advantages_.data(), s.num_transitions());
+  ComputeSemiMdpGae(in, s.advantages.data(), s.returns.data());
+  rl::NormalizeAdvantages(s.advantages.data(), s.num_transitions());
   const rl::UpdateStats update = categorical_ ? categorical_->Update(*ppo_) : ppo_->Update();
   ++iteration_;
   const auto t2 = std::chrono::steady_clock::now();

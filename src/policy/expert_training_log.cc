@@ -41,7 +41,7 @@ std::vector<std::string> ExpertLogColumns(int num_levels) {
 }
 
 std::vector<double> ExpertLogRow(const rl::IterationStats& it, const env::EnvStatistics& s,
-                                 double dt_s, int num_envs, double wall_time_s) {
+                                 double dt_s, double wall_time_s) {
   const double steps = std::max<long>(s.num_steps, 1);
   const double episodes = std::max<long>(s.num_episodes, 1);
   std::vector<double> row = {static_cast<double>(it.iteration),
@@ -66,7 +66,6 @@ std::vector<double> ExpertLogRow(const rl::IterationStats& it, const env::EnvSta
                              it.steps_per_s,
                              wall_time_s,
                              static_cast<double>(s.num_sim_failures)};
-  (void)num_envs;
   for (int t = 0; t < env::kNumRewardTerms; ++t)
     row.push_back(s.num_episodes ? s.episode_reward_terms[t] / episodes : 0.0);
   for (long count : s.level_counts) row.push_back(count / steps);

@@ -16,6 +16,6 @@ std::vector<std::string> ExpertLogColumns(int num_levels);
 // One iteration's row: the runner's statistics `it`, the environment's `s` (env::LocomotionEnv::
 // TakeStatistics), per control step of dt_s.
 std::vector<double> ExpertLogRow(const rl::IterationStats& it, const env::EnvStatistics& s,
-                                 double dt_s, int num_envs, double wall_time_s);
+                                 double dt_s, double wall_time_s);
 
 }  // namespace mtac::policy

@@ -30,13 +30,13 @@ void OnPolicyRunner::Collect() {
     const int64_t row0 = static_cast<int64_t>(t) * num_envs;
     ppo_.Act(t);
     float* next_obs = t + 1 < storage.num_steps() ? storage.observation(row0 + num_envs)
-                                                  : storage.last_observations_.data();
+                                                  : storage.last_observations.data();
     env::StepOutput out{{next_obs, obs_count},
-                        {storage.rewards_.data() + row0, static_cast<size_t>(num_envs)},
-                        {storage.dones_.data() + row0, static_cast<size_t>(num_envs)},
+                        {storage.rewards.data() + row0, static_cast<size_t>(num_envs)},
+                        {storage.dones.data() + row0, static_cast<size_t>(num_envs)},
                         {time_outs_.data(), time_outs_.size()}};
     env_.Step({storage.action(row0), act_count}, out);
-    episode_stats_.Record(storage.rewards_.data() + row0, storage.dones_.data() + row0);
+    episode_stats_.Record(storage.rewards.data() + row0, storage.dones.data() + row0);
     ppo_.ProcessTimeOuts(t, time_outs_.data());
   }
 }

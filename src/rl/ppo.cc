@@ -60,7 +60,7 @@ void Ppo::ShardRange(int shard, int64_t total, int64_t& first, int64_t& count) c
 
 void Ppo::Act(int step) {
   std::copy(model_.action_std(), model_.action_std() + model_.action_size(),
-            storage_.action_std_.begin());
+            storage_.action_std.begin());
   pool_.ParallelFor(num_shards(), [&](int s) {
     int64_t first, count;
     ShardRange(s, storage_.num_envs(), first, count);
@@ -70,28 +70,28 @@ void Ppo::Act(int step) {
 
 void Ppo::ProcessTimeOuts(int step, const uint8_t* time_outs) {
   const int64_t row0 = static_cast<int64_t>(step) * storage_.num_envs();
-  AddTimeOutBootstrap(storage_.num_envs(), time_outs, storage_.values_.data() + row0, config_.gamma,
-                      storage_.rewards_.data() + row0);
+  AddTimeOutBootstrap(storage_.num_envs(), time_outs, storage_.values.data() + row0, config_.gamma,
+                      storage_.rewards.data() + row0);
 }
 
 void Ppo::ComputeReturns() {
   pool_.ParallelFor(num_shards(), [&](int s) {
     int64_t first, count;
     ShardRange(s, storage_.num_envs(), first, count);
-    shards_[s]->EvaluateValues(model_, storage_.last_observations_.data(), static_cast<int>(first),
-                               static_cast<int>(count), storage_.last_values_.data());
+    shards_[s]->EvaluateValues(model_, storage_.last_observations.data(), static_cast<int>(first),
+                               static_cast<int>(count), storage_.last_values.data());
   });
   GaeInputs in;
   in.num_steps = storage_.num_steps();
   in.num_envs = storage_.num_envs();
-  in.rewards = storage_.rewards_.data();
-  in.dones = storage_.dones_.data();
-  in.values = storage_.values_.data();
-  in.last_values = storage_.last_values_.data();
+  in.rewards = storage_.rewards.data();
+  in.dones = storage_.dones.data();
+  in.values = storage_.values.data();
+  in.last_values = storage_.last_values.data();
   in.gamma = config_.gamma;
   in.lam = config_.lam;
-  ComputeGae(in, storage_.advantages_.data(), storage_.returns_.data());
-  NormalizeAdvantages(storage_.advantages_.data(), storage_.num_transitions());
+  ComputeGae(in, storage_.advantages.data(), storage_.returns.data());
+  NormalizeAdvantages(storage_.advantages.data(), storage_.num_transitions());
 }
 
 LossSums Ppo::ReduceShardResults() {

@@ -53,7 +53,7 @@ class Ppo {
   void Act(int step);
   // Time-out bootstrapping for step `step`: r += gamma V(s_t) where time_outs is 1.
   void ProcessTimeOuts(int step, const uint8_t* time_outs);
-  // V(s_T) of storage.last_observations_, GAE returns and normalised advantages.
+  // V(s_T) of storage.last_observations, GAE returns and normalised advantages.
   void ComputeReturns();
   // num_learning_epochs x num_mini_batches gradient steps over the stored rollout.
   UpdateStats Update();

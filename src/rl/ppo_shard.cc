@@ -42,9 +42,9 @@ void PpoShard::Act(const ActorCritic& model, RolloutStorage& storage, int step, 
         mean[j] = means(r, j);
         action[j] = static_cast<float>(mean[j] + std[j] * action_noise_rng_.Normal());
       }
-      storage.log_probs_[row0 + r] =
+      storage.log_probs[row0 + r] =
           static_cast<float>(GaussianLogProb(action, mean, std, act_size));
-      storage.values_[row0 + r] = values(r, 0);
+      storage.values[row0 + r] = values(r, 0);
     }
   }
 }
@@ -80,7 +80,7 @@ void PpoShard::AccumulateMinibatchGradient(const ActorCritic& model, const Rollo
   std::fill(gradient_.begin(), gradient_.end(), 0.0f);
   std::fill(d_std_.begin(), d_std_.end(), 0.0);
   loss_sums_ = {};
-  gaussian_.Set(model.action_std(), storage.action_std_.data());
+  gaussian_.Set(model.action_std(), storage.action_std.data());
   for (int start = 0; start < count; start += max_rows_)
     AccumulateChunk(model, storage, config, indices + start, std::min(max_rows_, count - start),
                     minibatch_size);
@@ -109,10 +109,10 @@ void PpoShard::AccumulateChunk(const ActorCritic& model, const RolloutStorage& s
     const float* action = storage.action(k);
     // ratio = pi(a | s) / pi_old(a | s) = exp(log pi - log pi_old)
     const double log_prob = gaussian.LogProb(action, mean);
-    const double ratio = std::exp(log_prob - storage.log_probs_[k]);
-    const LossTerm surrogate = ClippedSurrogate(ratio, storage.advantages_[k], config.clip_param);
+    const double ratio = std::exp(log_prob - storage.log_probs[k]);
+    const LossTerm surrogate = ClippedSurrogate(ratio, storage.advantages[k], config.clip_param);
     const double value = critic_workspace_.output()(r, 0);
-    const LossTerm value_term = ValueLoss(value, storage.values_[k], storage.returns_[k],
+    const LossTerm value_term = ValueLoss(value, storage.values[k], storage.returns[k],
                                           config.clip_param, config.use_clipped_value_loss);
     loss_sums_.surrogate += surrogate.loss;
     loss_sums_.value += value_term.loss;

@@ -66,6 +66,7 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     resume_from.reset();
   }
 
+  const auto column = [&](const std::string& name) { return session.column(name); };
   rl::TrainingSteps steps;
   steps.iteration = [&] { return runner.iteration(); };
   env::EnvStatistics last_statistics;
@@ -77,7 +78,7 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     last_iteration = runner.RunIteration();
     last_statistics = environment.TakeStatistics();
     return policy::ExpertLogRow(last_iteration, last_statistics, environment.dt_s(),
-                                config.env.num_envs, session.wall_time_s());
+                                session.wall_time_s());
   };
   steps.progress = [&](const std::vector<double>& row) {
     const rl::IterationStats& it = last_iteration;
@@ -87,10 +88,11 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                   "v_err %.3f m/s | falls %.3f | swing %.2f s | sim fail %ld | kl %.4f lr %.1e "
                   "std %.3f | %.0f steps/s",
                   config.name.c_str(), static_cast<long long>(it.iteration),
-                  config.train.max_iterations, row[1], it.mean_episode_return,
-                  it.mean_episode_length, row[4], row[5], row[8], row[9],
-                  last_statistics.num_sim_failures, it.update.mean_kl, it.update.learning_rate,
-                  it.mean_action_std, it.steps_per_s);
+                  config.train.max_iterations, row[column("mean_step_reward")],
+                  it.mean_episode_return, it.mean_episode_length, row[column("terrain_level")],
+                  row[column("lin_vel_error_mps")], row[column("fall_rate")],
+                  row[column("mean_swing_time_s")], last_statistics.num_sim_failures,
+                  it.update.mean_kl, it.update.learning_rate, it.mean_action_std, it.steps_per_s);
     return std::string(line);
   };
   steps.save = [&](h5::Writer& w, bool complete) {
@@ -107,9 +109,9 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
 
   TrainExpertSummary summary;
   if (!outcome.last_row.empty()) {
-    summary.final_mean_reward = outcome.last_row[1];
-    summary.final_terrain_level = outcome.last_row[4];
-    summary.final_lin_vel_error_mps = outcome.last_row[5];
+    summary.final_mean_reward = outcome.last_row[column("mean_step_reward")];
+    summary.final_terrain_level = outcome.last_row[column("terrain_level")];
+    summary.final_lin_vel_error_mps = outcome.last_row[column("lin_vel_error_mps")];
   }
   summary.interrupted = outcome.interrupted;
   summary.iterations_done = outcome.iterations_done;

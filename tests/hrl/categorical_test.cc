@@ -53,11 +53,11 @@ TEST_CASE("The categorical PPO loss gradient matches finite differences", "[hrl]
   rl::Ppo ppo(config, num_envs, obs_size, act_size, 11, 1);
   rl::RolloutStorage& s = ppo.storage();
   Rng rng = MakeRng(3, "categorical_gradient_test");
-  for (float& v : s.observations_) v = static_cast<float>(rng.Uniform(-1.5, 1.5));
+  for (float& v : s.observations) v = static_cast<float>(rng.Uniform(-1.5, 1.5));
   const int64_t n = s.num_transitions();
-  std::copy(ppo.model().action_std(), ppo.model().action_std() + act_size, s.action_std_.begin());
+  std::copy(ppo.model().action_std(), ppo.model().action_std() + act_size, s.action_std.begin());
   std::vector<float> out(static_cast<size_t>(n) * act_size);
-  ppo.ComputeActionMeans(s.observations_.data(), static_cast<int>(n), out.data());
+  ppo.ComputeActionMeans(s.observations.data(), static_cast<int>(n), out.data());
   // Stored actions [one-hot(k), u] and log-probabilities near the current policy (ratios
   // between 0.9 and 1.1, inside the clip range of 0.2, away from the kink).
   for (int64_t k = 0; k < n; ++k) {
@@ -65,14 +65,14 @@ TEST_CASE("The categorical PPO loss gradient matches finite differences", "[hrl]
     for (int j = 0; j < num_experts; ++j) a[j] = j == k % num_experts ? 1.0f : 0.0f;
     a[num_experts] = static_cast<float>(rng.Uniform(-1, 1));
     std::copy(out.begin() + k * act_size, out.begin() + (k + 1) * act_size, s.action_mean(k));
-    s.log_probs_[k] = static_cast<float>(
+    s.log_probs[k] = static_cast<float>(
         CategoricalLogProb(std::span<const float>(a, act_size),
                            std::span<const float>(out.data() + k * act_size, act_size),
-                           s.action_std_, num_experts) +
+                           s.action_std, num_experts) +
         rng.Uniform(-0.1, 0.1));
-    s.values_[k] = static_cast<float>(rng.Uniform(-1, 1));
-    s.returns_[k] = static_cast<float>(rng.Uniform(-1, 1));
-    s.advantages_[k] = static_cast<float>(rng.Uniform(-1, 1));
+    s.values[k] = static_cast<float>(rng.Uniform(-1, 1));
+    s.returns[k] = static_cast<float>(rng.Uniform(-1, 1));
+    s.advantages[k] = static_cast<float>(rng.Uniform(-1, 1));
   }
   std::vector<int64_t> rows(n);
   std::iota(rows.begin(), rows.end(), int64_t{0});

@@ -27,7 +27,7 @@ TEST_CASE("PPO loss gradient matches finite differences", "[ppo]") {
   Ppo ppo(config, num_envs, obs_size, act_size, 11, 1);
   RolloutStorage& storage = ppo.storage();
   Rng rng = MakeRng(3, "ppo_gradient_test");
-  for (float& v : storage.observations_) v = static_cast<float>(rng.Uniform(-1.5, 1.5));
+  for (float& v : storage.observations) v = static_cast<float>(rng.Uniform(-1.5, 1.5));
   for (int t = 0; t < config.num_steps_per_env; ++t) ppo.Act(t);
   // Move the stored rollout away from the current policy so that every branch of both clipped
   // losses occurs, well away from the kinks: ratios 1, 0.55, 1.82 and 0.95, value changes
@@ -36,10 +36,10 @@ TEST_CASE("PPO loss gradient matches finite differences", "[ppo]") {
   const double log_prob_offsets[4] = {0.0, 0.6, -0.6, 0.05};
   const double value_offsets[4] = {0.0, 0.5, -0.5, 0.1};
   for (int64_t k = 0; k < n; ++k) {
-    storage.log_probs_[k] += static_cast<float>(log_prob_offsets[k % 4]);
-    storage.values_[k] += static_cast<float>(value_offsets[(k / 4) % 4]);
-    storage.returns_[k] = static_cast<float>(rng.Uniform(-1, 1));
-    storage.advantages_[k] = static_cast<float>(rng.Uniform(-1, 1));
+    storage.log_probs[k] += static_cast<float>(log_prob_offsets[k % 4]);
+    storage.values[k] += static_cast<float>(value_offsets[(k / 4) % 4]);
+    storage.returns[k] = static_cast<float>(rng.Uniform(-1, 1));
+    storage.advantages[k] = static_cast<float>(rng.Uniform(-1, 1));
   }
   std::vector<int64_t> indices(n);
   std::iota(indices.begin(), indices.end(), int64_t{0});

@@ -277,9 +277,9 @@ TEST_CASE("A decision cut by the time limit is bootstrapped with the value where
     o.quiet = true;
     o.num_threads = 1;
     o.on_rollout = [&](const mtac::rl::RolloutStorage& s) {
-      seen.rewards = s.rewards_;
-      seen.values = s.values_;
-      seen.dones = s.dones_;
+      seen.rewards = s.rewards;
+      seen.values = s.values;
+      seen.dones = s.dones;
     };
     RunTrainHigh(c, mtac::config::ToYaml(c), o);
     return seen;
