@@ -21,8 +21,7 @@ CategoricalPpoUpdate::CategoricalPpoUpdate(const rl::Ppo& ppo, int num_experts)
                     ppo.model().shape().observation_size),
       d_out_(static_cast<size_t>(actor_ws_.max_rows()) * ppo.model().action_size()),
       d_value_(actor_ws_.max_rows()),
-      gradient_(ppo.model().flat_size(), 0.0f),
-      permutation_(static_cast<size_t>(actor_ws_.max_rows()) * ppo.config().num_mini_batches) {
+      gradient_(ppo.model().flat_size(), 0.0f) {
   ThrowUnless(num_experts >= 2 && num_experts <= 64,
               "categorical selector: between 2 and 64 experts are supported");
 }
@@ -100,38 +99,8 @@ rl::MinibatchLoss CategoricalPpoUpdate::ComputeGradient(const rl::Ppo& ppo, cons
 }
 
 rl::UpdateStats CategoricalPpoUpdate::Update(rl::Ppo& ppo) {
-  const rl::PpoConfig& config = ppo.config();
-  const int64_t total = static_cast<int64_t>(permutation_.size());
-  const int minibatch = static_cast<int>(total / config.num_mini_batches);
-  // One permutation per iteration, reused for every epoch (as rl::Ppo::Update).
-  std::iota(permutation_.begin(), permutation_.end(), int64_t{0});
-  for (int64_t i = total - 1; i > 0; --i)
-    std::swap(permutation_[i], permutation_[ppo.permutation_rng().UniformInt(0, i)]);
-  rl::UpdateStats stats;
-  double learning_rate = ppo.learning_rate();
-  for (int epoch = 0; epoch < config.num_learning_epochs; ++epoch) {
-    for (int m = 0; m < config.num_mini_batches; ++m) {
-      const rl::MinibatchLoss loss = ComputeGradient(
-          ppo, permutation_.data() + static_cast<int64_t>(m) * minibatch, minibatch);
-      if (config.schedule == "adaptive")
-        learning_rate = rl::AdaptLearningRate(learning_rate, loss.kl, config.desired_kl);
-      rl::ClipGradientNorm(gradient_.data(), gradient_.size(), config.max_grad_norm);
-      ppo.optimizer().Step(ppo.model().params(), gradient_.data(), learning_rate);
-      stats.mean_surrogate_loss += loss.surrogate;
-      stats.mean_value_loss += loss.value;
-      stats.mean_entropy += loss.entropy;
-      stats.mean_kl += loss.kl;
-      ++stats.num_gradient_steps;
-    }
-  }
-  ppo.set_learning_rate(learning_rate);
-  const double n = stats.num_gradient_steps;
-  stats.mean_surrogate_loss /= n;
-  stats.mean_value_loss /= n;
-  stats.mean_entropy /= n;
-  stats.mean_kl /= n;
-  stats.learning_rate = learning_rate;
-  return stats;
+  return ppo.Update(
+      [&](const int64_t* rows, int count) { return ComputeGradient(ppo, rows, count); }, gradient_);
 }
 
 }  // namespace mtac::hrl

@@ -18,7 +18,7 @@ class CategoricalPpoUpdate {
  public:
   CategoricalPpoUpdate(const rl::Ppo& ppo, int num_experts);
   // num_learning_epochs x num_mini_batches gradient steps over ppo's stored rollout (returns and
-  // normalised advantages already computed).
+  // normalised advantages already computed), by rl::Ppo's update loop with this gradient.
   rl::UpdateStats Update(rl::Ppo& ppo);
 
   // Loss terms of the samples rows[0, count) as one minibatch; gradient() holds d loss / d params
@@ -30,7 +30,6 @@ class CategoricalPpoUpdate {
   int num_experts_;
   rl::MlpWorkspace actor_ws_, critic_ws_;
   rl::AlignedFloats observations_, d_out_, d_value_, gradient_;
-  std::vector<int64_t> permutation_;
 };
 
 }  // namespace mtac::hrl

@@ -129,6 +129,12 @@ MinibatchLoss Ppo::ComputeMinibatchGradient(const int64_t* indices, int minibatc
 }
 
 UpdateStats Ppo::Update() {
+  return Update([this](const int64_t* indices,
+                       int count) { return ComputeMinibatchGradient(indices, count); },
+                gradient_);
+}
+
+UpdateStats Ppo::Update(const MinibatchGradient& minibatch_gradient, std::span<float> gradient) {
   const int64_t total = static_cast<int64_t>(permutation_.size());
   const int minibatch = static_cast<int>(total / config_.num_mini_batches);
   // One random permutation per iteration, reused for every epoch (rsl_rl's mini_batch_generator).
@@ -140,11 +146,11 @@ UpdateStats Ppo::Update() {
   for (int epoch = 0; epoch < config_.num_learning_epochs; ++epoch) {
     for (int m = 0; m < config_.num_mini_batches; ++m) {
       const int64_t* indices = permutation_.data() + static_cast<int64_t>(m) * minibatch;
-      const MinibatchLoss loss = ComputeMinibatchGradient(indices, minibatch);
+      const MinibatchLoss loss = minibatch_gradient(indices, minibatch);
       if (config_.schedule == "adaptive")
         learning_rate_ = AdaptLearningRate(learning_rate_, loss.kl, config_.desired_kl);
-      ClipGradientNorm(gradient_.data(), gradient_.size(), config_.max_grad_norm);
-      optimizer_.Step(model_.params(), gradient_.data(), learning_rate_);
+      ClipGradientNorm(gradient.data(), gradient.size(), config_.max_grad_norm);
+      optimizer_.Step(model_.params(), gradient.data(), learning_rate_);
 
       stats.mean_surrogate_loss += loss.surrogate;
       stats.mean_value_loss += loss.value;

@@ -6,16 +6,18 @@
 // pool; results are bit-identical for any thread count.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/rng.h"
+#include "core/thread_pool.h"
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
 #include "rl/ppo_config.h"
 #include "rl/ppo_shard.h"
 #include "rl/rollout_storage.h"
-#include "core/thread_pool.h"
 
 namespace mtac::rl {
 
@@ -55,8 +57,17 @@ class Ppo {
   void ProcessTimeOuts(int step, const uint8_t* time_outs);
   // V(s_T) of storage.last_observations, GAE returns and normalised advantages.
   void ComputeReturns();
-  // num_learning_epochs x num_mini_batches gradient steps over the stored rollout.
+  // num_learning_epochs x num_mini_batches gradient steps over the stored rollout (the Gaussian
+  // policy's gradient, ComputeMinibatchGradient).
   UpdateStats Update();
+  // The gradient of one minibatch: d loss / d params (flat, model().flat_size()) of the stored
+  // transitions indices[0, count) into the learner's gradient buffer, and the loss terms.
+  using MinibatchGradient = std::function<MinibatchLoss(const int64_t* indices, int count)>;
+  // rsl_rl's update loop, for any policy on this model: one random permutation of the stored
+  // transitions per iteration (the "minibatch_permutation" stream), reused for every epoch; per
+  // minibatch `minibatch_gradient` into `gradient`, the adaptive learning rate, the gradient-norm
+  // clip and an Adam step.
+  UpdateStats Update(const MinibatchGradient& minibatch_gradient, std::span<float> gradient);
 
   // gradient() <- d MinibatchLoss::Total / d params for the samples storage rows
   // indices[0, minibatch_size), computed by all shards and reduced; returns the loss terms.
