@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/provenance.h"
 #include "core/sha256.h"
@@ -22,16 +23,6 @@ std::string ReadAll(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw Error(tmp.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace stamp_file
@@ -71,7 +62,7 @@ void AddReportCommand(CLI::App& app) {
     }
     std::filesystem::remove(stamp);  // a failed run must not leave a stamp beside mixed files
     const auto s = stages::RunReport(*o);
-    stamp_file::WriteAtomically(stamp, fingerprint());
+    WriteFileAtomic(stamp, fingerprint());
     std::printf("report: %lld trials in %lld cells; wrote %zu files to %s (see %s)\n",
                 static_cast<long long>(s.num_trials), static_cast<long long>(s.num_cells),
                 s.files.size(), o->out.c_str(), (o->out / "README.md").c_str());

@@ -1,4 +1,5 @@
 add_library(mtac_core STATIC
+  atomic_file.cc
   config.cc
   config_check.cc
   error.cc

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mtac::h5 {
@@ -92,8 +93,7 @@ std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn r
 
 Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
   SilenceHdf5();
-  temp_path_ = path_;
-  temp_path_ += ".tmp";
+  temp_path_ = TemporaryPathFor(path_);
   if (path_.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(path_.parent_path(), ec);
@@ -264,11 +264,7 @@ void Writer::Commit() {
     throw Error(temp_path_.string() + ": cannot close HDF5 file");
   }
   file_ = -1;
-  std::error_code ec;
-  std::filesystem::rename(temp_path_, path_, ec);
-  if (ec)
-    throw Error(path_.string() + ": cannot rename " + temp_path_.string() + " (" + ec.message() +
-                ")");
+  CommitTemporary(temp_path_, path_);
   committed_ = true;
 }
 

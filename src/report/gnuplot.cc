@@ -5,14 +5,14 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mtac::report {
 
 void RenderPng(const std::string& script, const std::filesystem::path& png, int width, int height) {
   if (png.has_parent_path()) std::filesystem::create_directories(png.parent_path());
-  std::filesystem::path temp_png = png;
-  temp_png += ".tmp";
+  const std::filesystem::path temp_png = TemporaryPathFor(png);
   const std::filesystem::path script_path =
       std::filesystem::temp_directory_path() / ("mtac_plot_" + std::to_string(::getpid()) + ".gp");
   {
@@ -29,7 +29,7 @@ void RenderPng(const std::string& script, const std::filesystem::path& png, int 
     std::filesystem::remove(temp_png);
     throw Error(png.string() + ": gnuplot failed (is gnuplot installed? run 'make deps')");
   }
-  std::filesystem::rename(temp_png, png);
+  CommitTemporary(temp_png, png);
 }
 
 }  // namespace mtac::report

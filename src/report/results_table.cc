@@ -210,32 +210,4 @@ std::string EscapeMarkdownCell(const std::string& text) {
   return out;
 }
 
-void WriteTextFileAtomic(const std::filesystem::path& path, const std::string& text) {
-  if (path.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec)
-      throw Error(path.string() + ": cannot create folder " + path.parent_path().string() + " (" +
-                  ec.message() + ")");
-  }
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw Error(path.string() + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw Error(path.string() + ": cannot rename " + temp.string() + " onto it");
-  }
-}
-
 }  // namespace mtac::report

@@ -35,8 +35,4 @@ std::string EscapeLatex(const std::string& text);
 // Escapes '|' and replaces line breaks by spaces, so the text stays one Markdown table cell.
 std::string EscapeMarkdownCell(const std::string& text);
 
-// Writes `text` to PATH.tmp and renames it onto `path` (creating the folder), so a failure never
-// leaves a half-written file. Throws mtac::Error naming the file.
-void WriteTextFileAtomic(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace mtac::report

@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mtac::rl {
@@ -48,24 +50,18 @@ void TrainingLog::Read(const h5::Reader& reader, const std::string& group,
 }
 
 void TrainingLog::WriteCsv(const std::filesystem::path& path) const {
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp);
-    if (!out) throw Error(path.string() + ": cannot write CSV");
-    for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
-    out << "\n";
-    char buffer[32];
-    for (size_t r = 0; r < num_rows(); ++r) {
-      for (size_t c = 0; c < columns_.size(); ++c) {
-        std::snprintf(buffer, sizeof(buffer), "%.9g", data_[c][r]);
-        out << (c ? "," : "") << buffer;
-      }
-      out << "\n";
+  std::ostringstream out;
+  for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
+  out << "\n";
+  char buffer[32];
+  for (size_t r = 0; r < num_rows(); ++r) {
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      std::snprintf(buffer, sizeof(buffer), "%.9g", data_[c][r]);
+      out << (c ? "," : "") << buffer;
     }
-    if (!out) throw Error(path.string() + ": cannot write CSV");
+    out << "\n";
   }
-  std::filesystem::rename(temp, path);
+  WriteFileAtomic(path, out.str());
 }
 
 }  // namespace mtac::rl

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "eval/paper_results.h"
@@ -40,7 +41,7 @@ ReportSummary RunReport(const ReportOptions& options) {
   summary.num_trials = static_cast<int64_t>(e.trials.size());
   summary.num_cells = static_cast<int64_t>(cells.size());
   const auto write = [&](const std::string& name, const std::string& text) {
-    report::WriteTextFileAtomic(options.out / name, text);
+    WriteFileAtomic(options.out / name, text);
     summary.files.push_back(options.out / name);
   };
   for (const auto& r : reports) {

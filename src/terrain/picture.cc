@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mtac::terrain {
@@ -37,8 +38,7 @@ double Quantile(std::vector<float> values, double q) {
 
 void SavePng(const std::filesystem::path& path, int width, int height,
              const std::vector<uint8_t>& rgb) {
-  std::filesystem::path temp = path;
-  temp += ".tmp";
+  const std::filesystem::path temp = TemporaryPathFor(path);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   FILE* fp = std::fopen(temp.c_str(), "wb");
   if (!fp) throw Error(path.string() + ": cannot create picture file");
@@ -59,7 +59,7 @@ void SavePng(const std::filesystem::path& path, int width, int height,
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fclose(fp) != 0) throw Error(path.string() + ": cannot write PNG");
-  std::filesystem::rename(temp, path);
+  CommitTemporary(temp, path);
 }
 
 }  // namespace

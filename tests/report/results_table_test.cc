@@ -81,13 +81,3 @@ TEST_CASE("Markdown is a pipe table with one line per row", "[eval][table]") {
   for (char c : md) lines += c == '\n';
   CHECK(lines == 2 + 3);
 }
-
-TEST_CASE("Text files are written atomically", "[eval][table]") {
-  mtac::testing::TempDir dir("results_table");
-  const auto path = dir / "sub" / "table.md";
-  WriteTextFileAtomic(path, "hello\n");
-  CHECK(mtac::testing::ReadText(path) == "hello\n");
-  CHECK_FALSE(std::filesystem::exists(dir / "sub" / "table.md.tmp"));
-  WriteTextFileAtomic(path, "again\n");
-  CHECK(mtac::testing::ReadText(path) == "again\n");
-}
