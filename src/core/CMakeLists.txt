@@ -3,7 +3,9 @@ add_library(mtac_core STATIC
   config.cc
   config_check.cc
   error.cc
-  hdf5_file.cc
+  hdf5_handle.cc
+  hdf5_reader.cc
+  hdf5_writer.cc
   provenance.cc
   config_recipe.cc
   yaml_difference.cc

@@ -1,5 +1,6 @@
 #pragma once
-// HDF5 artifact I/O over the HDF5 C API.
+// HDF5 artifact I/O over the HDF5 C API (hdf5_writer.cc, hdf5_reader.cc; identifiers are owned by
+// core/hdf5_handle.h's Handle, so none stays open on an error path).
 //
 // Writer creates "PATH.tmp" and Commit() renames it onto PATH, so a failure never leaves a
 // half-written artifact and never destroys the previous one; a Writer destroyed without Commit()
@@ -17,6 +18,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "core/hdf5_handle.h"
 
 namespace mtac::h5 {
 
@@ -72,7 +75,7 @@ class Writer {
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  hid_t file_ = -1;
+  Handle file_;
   std::filesystem::path path_;
   std::filesystem::path temp_path_;
   bool committed_ = false;
@@ -86,8 +89,7 @@ class Reader {
   // most `max_version` (and at least 1).
   static Reader OpenArtifact(const std::filesystem::path& path, const std::string& schema,
                              int64_t max_version);
-  ~Reader();
-  Reader(Reader&& other) noexcept;
+  Reader(Reader&& other) noexcept = default;
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
@@ -111,9 +113,9 @@ class Reader {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const;
-  hid_t OpenDataset(const std::string& name) const;
-  hid_t OpenAttribute(const std::string& object, const std::string& name) const;
-  hid_t file_ = -1;
+  Handle OpenDataset(const std::string& name) const;
+  Handle OpenAttribute(const std::string& object, const std::string& name) const;
+  Handle file_;
   std::filesystem::path path_;
 };
 

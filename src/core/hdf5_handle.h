@@ -1,0 +1,72 @@
+#pragma once
+// HDF5 identifiers that close themselves, so that no error path leaves a file, dataset,
+// attribute, dataspace, datatype or property list open (an identifier left open at exit makes
+// HDF5's own clean-up crash), and the types and property lists mtac's files use. Internal to
+// core/hdf5_file.h's Reader and Writer.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace mtac::h5 {
+
+// Owns one identifier (closed by H5Idec_ref, which closes any kind when its count drops to zero).
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(hid_t id) : id_(id) {}
+  ~Handle() { Close(); }
+  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, -1)) {}
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      Close();
+      id_ = std::exchange(other.id_, -1);
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+
+  hid_t get() const { return id_; }
+  // Gives up ownership (the caller closes the identifier).
+  hid_t release() { return std::exchange(id_, -1); }
+  bool valid() const { return id_ >= 0; }
+  // Closes now; false when HDF5 reports an error (a file that could not be flushed).
+  bool Close() {
+    if (id_ < 0) return true;
+    const bool ok = H5Idec_ref(std::exchange(id_, -1)) >= 0;
+    return ok;
+  }
+
+ private:
+  hid_t id_ = -1;
+};
+
+// The native HDF5 type of T (float, double, int32_t, int64_t, uint8_t, int8_t, uint64_t); a
+// library constant, not to be closed.
+template <class T>
+hid_t NativeType() {
+  if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  if constexpr (std::is_same_v<T, int32_t>) return H5T_NATIVE_INT32;
+  if constexpr (std::is_same_v<T, int64_t>) return H5T_NATIVE_INT64;
+  if constexpr (std::is_same_v<T, uint8_t>) return H5T_NATIVE_UINT8;
+  if constexpr (std::is_same_v<T, int8_t>) return H5T_NATIVE_INT8;
+  if constexpr (std::is_same_v<T, uint64_t>) return H5T_NATIVE_UINT64;
+}
+
+// HDF5 prints its own error stack to stderr by default; mtac reports errors itself.
+void SilenceHdf5();
+// A variable-length UTF-8 string type.
+Handle StringType();
+// A fixed-length string type of `width` bytes.
+Handle FixedStringType(size_t width);
+// A scalar dataspace for empty dims, else a simple one.
+Handle Dataspace(const std::vector<hsize_t>& dims);
+// Link-creation properties that create missing parent groups.
+Handle IntermediateGroups();
+
+}  // namespace mtac::h5

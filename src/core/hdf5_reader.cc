@@ -1,0 +1,220 @@
+// h5::Reader (core/hdf5_file.h).
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/hdf5_file.h"
+
+namespace mtac::h5 {
+namespace {
+
+// Reads strings from a dataset or attribute of a string type (variable or fixed length); `read`
+// reads into a buffer of the given memory type. Throws mtac::Error when the read fails.
+template <class ReadFn>
+std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn read) {
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<std::string> out;
+  if (n <= 0) return out;
+  out.reserve(static_cast<size_t>(n));
+  if (H5Tis_variable_str(stored_type) > 0) {
+    std::vector<char*> buffer(static_cast<size_t>(n), nullptr);
+    const Handle mem = StringType();
+    if (read(mem.get(), buffer.data()) < 0) throw Error("string read failed");
+    for (char* s : buffer) out.emplace_back(s ? s : "");
+    H5Dvlen_reclaim(mem.get(), space, H5P_DEFAULT, buffer.data());
+  } else {
+    const size_t width = H5Tget_size(stored_type);
+    std::vector<char> buffer(static_cast<size_t>(n) * width + 1, '\0');
+    const Handle mem = FixedStringType(width);
+    if (read(mem.get(), buffer.data()) < 0) throw Error("string read failed");
+    for (hssize_t i = 0; i < n; ++i) {
+      const char* s = buffer.data() + i * width;
+      size_t len = 0;
+      while (len < width && s[len] != '\0') ++len;
+      out.emplace_back(s, len);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Reader::Reader(std::filesystem::path path) : path_(std::move(path)) {
+  SilenceHdf5();
+  if (!std::filesystem::exists(path_)) Fail("file not found");
+  if (H5Fis_hdf5(path_.c_str()) <= 0) Fail("not an HDF5 file");
+  file_ = Handle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file_.valid()) Fail("cannot open HDF5 file (truncated or corrupt?)");
+}
+
+Reader Reader::OpenArtifact(const std::filesystem::path& path, const std::string& schema,
+                            int64_t max_version) {
+  Reader reader(path);
+  if (!reader.HasAttribute("/", "schema"))
+    reader.Fail("not an mtac artifact (no root attribute 'schema'; truncated or corrupt?)");
+  const std::string found = reader.GetStringAttribute("/", "schema");
+  if (found != schema) reader.Fail("schema is '" + found + "', expected '" + schema + "'");
+  const int64_t version = reader.GetIntAttribute("/", "schema_version");
+  if (version < 1 || version > max_version)
+    reader.Fail("schema_version " + std::to_string(version) + " of '" + schema +
+                "' is not supported (this mtac reads versions 1 to " + std::to_string(max_version) +
+                ")");
+  return reader;
+}
+
+void Reader::Fail(const std::string& what) const { throw Error(path_.string() + ": " + what); }
+
+bool Reader::Has(const std::string& name) const {
+  // Check each link along the path, as H5Lexists requires.
+  size_t pos = 0;
+  while (true) {
+    pos = name.find('/', pos + 1);
+    const std::string prefix = name.substr(0, pos);
+    if (!prefix.empty() && prefix != "/" &&
+        H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT) <= 0)
+      return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+Handle Reader::OpenDataset(const std::string& name) const {
+  if (!Has(name)) Fail("missing dataset " + name);
+  Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT));
+  if (!dset.valid()) Fail("cannot open dataset " + name + " (truncated or corrupt?)");
+  return dset;
+}
+
+template <class T>
+Array<T> Reader::ReadArray(const std::string& name) const {
+  const Handle dset = OpenDataset(name);
+  Array<T> out;
+  hssize_t n = 0;
+  {
+    const Handle space(H5Dget_space(dset.get()));
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    out.dims.resize(static_cast<size_t>(std::max(rank, 0)));
+    if (rank > 0) H5Sget_simple_extent_dims(space.get(), out.dims.data(), nullptr);
+    n = H5Sget_simple_extent_npoints(space.get());
+  }
+  const Handle type(H5Dget_type(dset.get()));
+  const H5T_class_t type_class = H5Tget_class(type.get());
+  if (type_class != H5T_INTEGER && type_class != H5T_FLOAT)
+    Fail("dataset " + name + " is not numeric");
+  out.data.resize(static_cast<size_t>(std::max<hssize_t>(n, 0)));
+  const herr_t status = out.data.empty() ? 0
+                                         : H5Dread(dset.get(), NativeType<T>(), H5S_ALL, H5S_ALL,
+                                                   H5P_DEFAULT, out.data.data());
+  if (status < 0) Fail("cannot read dataset " + name + " (truncated or corrupt?)");
+  return out;
+}
+
+template Array<float> Reader::ReadArray(const std::string&) const;
+template Array<double> Reader::ReadArray(const std::string&) const;
+template Array<int32_t> Reader::ReadArray(const std::string&) const;
+template Array<int64_t> Reader::ReadArray(const std::string&) const;
+template Array<uint8_t> Reader::ReadArray(const std::string&) const;
+template Array<int8_t> Reader::ReadArray(const std::string&) const;
+template Array<uint64_t> Reader::ReadArray(const std::string&) const;
+
+template <class T>
+T Reader::ReadScalar(const std::string& name) const {
+  Array<T> a = ReadArray<T>(name);
+  if (a.data.size() != 1) Fail("dataset " + name + " is not a scalar");
+  return a.data[0];
+}
+
+template float Reader::ReadScalar(const std::string&) const;
+template double Reader::ReadScalar(const std::string&) const;
+template int32_t Reader::ReadScalar(const std::string&) const;
+template int64_t Reader::ReadScalar(const std::string&) const;
+template uint8_t Reader::ReadScalar(const std::string&) const;
+template uint64_t Reader::ReadScalar(const std::string&) const;
+
+std::vector<std::string> Reader::ReadStrings(const std::string& name) const {
+  const Handle dset = OpenDataset(name);
+  const Handle type(H5Dget_type(dset.get()));
+  const Handle space(H5Dget_space(dset.get()));
+  try {
+    if (H5Tget_class(type.get()) != H5T_STRING) throw Error("not strings");
+    return ReadStringData(type.get(), space.get(), [&](hid_t mem, void* buffer) {
+      return H5Dread(dset.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+    });
+  } catch (const Error&) {
+    Fail("cannot read strings from dataset " + name);
+  }
+}
+
+std::string Reader::ReadString(const std::string& name) const {
+  const auto values = ReadStrings(name);
+  if (values.size() != 1) Fail("dataset " + name + " is not a single string");
+  return values[0];
+}
+
+bool Reader::HasAttribute(const std::string& object, const std::string& name) const {
+  if (object != "/" && !Has(object)) return false;
+  return H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+Handle Reader::OpenAttribute(const std::string& object, const std::string& name) const {
+  if (!HasAttribute(object, name)) Fail("missing attribute " + object + "@" + name);
+  Handle attr(H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid()) Fail("cannot open attribute " + object + "@" + name);
+  return attr;
+}
+
+std::vector<std::string> Reader::GetStringsAttribute(const std::string& object,
+                                                     const std::string& name) const {
+  const Handle attr = OpenAttribute(object, name);
+  const Handle type(H5Aget_type(attr.get()));
+  const Handle space(H5Aget_space(attr.get()));
+  if (H5Tget_class(type.get()) == H5T_STRING) {
+    try {
+      return ReadStringData(type.get(), space.get(), [&](hid_t mem, void* buffer) {
+        return H5Aread(attr.get(), mem, buffer);
+      });
+    } catch (const Error&) {
+    }
+  }
+  Fail("attribute " + object + "@" + name + " is not a string");
+}
+
+std::string Reader::GetStringAttribute(const std::string& object, const std::string& name) const {
+  const auto values = GetStringsAttribute(object, name);
+  if (values.size() != 1) Fail("attribute " + object + "@" + name + " is not a single string");
+  return values[0];
+}
+
+std::vector<double> Reader::GetDoublesAttribute(const std::string& object,
+                                                const std::string& name) const {
+  const Handle attr = OpenAttribute(object, name);
+  hssize_t n = 0;
+  {
+    const Handle space(H5Aget_space(attr.get()));
+    n = H5Sget_simple_extent_npoints(space.get());
+  }
+  const Handle type(H5Aget_type(attr.get()));
+  const H5T_class_t type_class = H5Tget_class(type.get());
+  std::vector<double> out(static_cast<size_t>(std::max<hssize_t>(n, 0)));
+  const bool ok = (type_class == H5T_INTEGER || type_class == H5T_FLOAT) &&
+                  (out.empty() || H5Aread(attr.get(), H5T_NATIVE_DOUBLE, out.data()) >= 0);
+  if (!ok) Fail("attribute " + object + "@" + name + " is not numeric");
+  return out;
+}
+
+double Reader::GetDoubleAttribute(const std::string& object, const std::string& name) const {
+  const auto values = GetDoublesAttribute(object, name);
+  if (values.size() != 1) Fail("attribute " + object + "@" + name + " is not a single number");
+  return values[0];
+}
+
+int64_t Reader::GetIntAttribute(const std::string& object, const std::string& name) const {
+  const Handle attr = OpenAttribute(object, name);
+  const Handle type(H5Aget_type(attr.get()));
+  int64_t value = 0;
+  const bool ok =
+      H5Tget_class(type.get()) == H5T_INTEGER && H5Aread(attr.get(), H5T_NATIVE_INT64, &value) >= 0;
+  if (!ok) Fail("attribute " + object + "@" + name + " is not an integer");
+  return value;
+}
+
+}  // namespace mtac::h5

@@ -1,0 +1,169 @@
+// h5::Writer (core/hdf5_file.h).
+
+#include <system_error>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/hdf5_file.h"
+
+namespace mtac::h5 {
+namespace {
+
+// Arrays of at least this many elements are compressed.
+constexpr hsize_t kCompressMinElements = 4096;
+
+// Writes one attribute, replacing an existing one of the same name.
+void PutAttribute(hid_t file, const std::filesystem::path& path, const std::string& object,
+                  const std::string& name, hid_t type, hid_t space, const void* data) {
+  const Handle obj(H5Oopen(file, object.c_str(), H5P_DEFAULT));
+  if (!obj.valid()) throw Error(path.string() + ": no object " + object + " for attribute " + name);
+  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+  const Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT));
+  const herr_t status = !attr.valid() ? -1
+                        : H5Sget_simple_extent_npoints(space) == 0
+                            ? 0
+                            : H5Awrite(attr.get(), type, data);
+  if (status < 0) throw Error(path.string() + ": cannot write attribute " + object + "@" + name);
+}
+
+}  // namespace
+
+Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
+  SilenceHdf5();
+  temp_path_ = TemporaryPathFor(path_);
+  if (path_.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path_.parent_path(), ec);
+    if (ec)
+      throw Error(path_.string() + ": cannot create folder " + path_.parent_path().string() + " (" +
+                  ec.message() + ")");
+  }
+  if (mode == Mode::kUpdate) {
+    std::error_code ec;
+    std::filesystem::copy_file(path_, temp_path_, std::filesystem::copy_options::overwrite_existing,
+                               ec);
+    if (ec) throw Error(path_.string() + ": cannot copy for update (" + ec.message() + ")");
+    file_ = Handle(H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    if (!file_.valid()) {
+      std::filesystem::remove(temp_path_, ec);
+      throw Error(path_.string() + ": cannot open HDF5 file for update");
+    }
+    return;
+  }
+  file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!file_.valid()) throw Error(temp_path_.string() + ": cannot create HDF5 file");
+}
+
+Writer::~Writer() {
+  file_.Close();
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+  }
+}
+
+template <class T>
+void Writer::WriteArray(const std::string& name, const T* data, const std::vector<hsize_t>& dims) {
+  const Handle space = Dataspace(dims);
+  const Handle lcpl = IntermediateGroups();
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  // Large arrays are stored as one chunk with byte shuffling and deflate (lossless).
+  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  if (count >= kCompressMinElements && !dims.empty()) {
+    H5Pset_chunk(dcpl.get(), static_cast<int>(dims.size()), dims.data());
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), 4);
+  }
+  const Handle dset(H5Dcreate2(file_.get(), name.c_str(), NativeType<T>(), space.get(), lcpl.get(),
+                               dcpl.get(), H5P_DEFAULT));
+  if (!dset.valid()) throw Error(path_.string() + ": cannot create dataset " + name);
+  const herr_t status =
+      count == 0 ? 0 : H5Dwrite(dset.get(), NativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
+}
+
+template void Writer::WriteArray(const std::string&, const float*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const double*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const int32_t*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const int64_t*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const uint8_t*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const int8_t*, const std::vector<hsize_t>&);
+template void Writer::WriteArray(const std::string&, const uint64_t*, const std::vector<hsize_t>&);
+
+void Writer::WriteStrings(const std::string& name, const std::vector<std::string>& values) {
+  std::vector<const char*> pointers;
+  pointers.reserve(values.size());
+  for (const auto& v : values) pointers.push_back(v.c_str());
+  const Handle type = StringType();
+  const Handle space = Dataspace({static_cast<hsize_t>(values.size())});
+  const Handle lcpl = IntermediateGroups();
+  const Handle dset(H5Dcreate2(file_.get(), name.c_str(), type.get(), space.get(), lcpl.get(),
+                               H5P_DEFAULT, H5P_DEFAULT));
+  const herr_t status = !dset.valid()    ? -1
+                        : values.empty() ? 0
+                                         : H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL,
+                                                    H5P_DEFAULT, pointers.data());
+  if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
+}
+
+void Writer::WriteString(const std::string& name, const std::string& value) {
+  const char* pointer = value.c_str();
+  const Handle type = StringType();
+  const Handle space = Dataspace({});
+  const Handle lcpl = IntermediateGroups();
+  const Handle dset(H5Dcreate2(file_.get(), name.c_str(), type.get(), space.get(), lcpl.get(),
+                               H5P_DEFAULT, H5P_DEFAULT));
+  const herr_t status =
+      !dset.valid() ? -1
+                    : H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer);
+  if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name,
+                          const std::string& value) {
+  const char* pointer = value.c_str();
+  const Handle type = StringType();
+  const Handle space = Dataspace({});
+  PutAttribute(file_.get(), path_, object, name, type.get(), space.get(), &pointer);
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name, double value) {
+  const Handle space = Dataspace({});
+  PutAttribute(file_.get(), path_, object, name, H5T_NATIVE_DOUBLE, space.get(), &value);
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name, int64_t value) {
+  const Handle space = Dataspace({});
+  PutAttribute(file_.get(), path_, object, name, H5T_NATIVE_INT64, space.get(), &value);
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name,
+                          const std::vector<std::string>& values) {
+  std::vector<const char*> pointers;
+  for (const auto& v : values) pointers.push_back(v.c_str());
+  const Handle type = StringType();
+  const Handle space = Dataspace({static_cast<hsize_t>(values.size())});
+  PutAttribute(file_.get(), path_, object, name, type.get(), space.get(), pointers.data());
+}
+
+void Writer::SetAttribute(const std::string& object, const std::string& name,
+                          const std::vector<double>& values) {
+  const Handle space = Dataspace({static_cast<hsize_t>(values.size())});
+  PutAttribute(file_.get(), path_, object, name, H5T_NATIVE_DOUBLE, space.get(), values.data());
+}
+
+void Writer::CreateGroup(const std::string& name) {
+  const Handle lcpl = IntermediateGroups();
+  const Handle group(H5Gcreate2(file_.get(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!group.valid()) throw Error(path_.string() + ": cannot create group " + name);
+}
+
+void Writer::Commit() {
+  if (committed_) return;
+  if (H5Fclose(file_.release()) < 0) throw Error(temp_path_.string() + ": cannot close HDF5 file");
+  CommitTemporary(temp_path_, path_);
+  committed_ = true;
+}
+
+}  // namespace mtac::h5
