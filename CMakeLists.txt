@@ -31,6 +31,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Catch2 2 REQUIRED)
+# SHA-256 of input artifacts (core/sha256.h): GNU Nettle.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
 # Simbody for src/sim: "release" = the Release build made by scripts/build_simbody.sh (the default;
 # `make deps` makes it), "system" = a Simbody found elsewhere (for example Debian's checked

@@ -20,6 +20,7 @@ packages=(
   catch2
   liburdfdom-dev
   libpng-dev
+  nettle-dev
   gnuplot-nox
 )
 
