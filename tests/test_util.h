@@ -34,6 +34,24 @@ inline void WriteText(const std::filesystem::path& path, const std::string& text
   std::ofstream(path) << text;
 }
 
+// Changes the working directory for its lifetime and restores it however the scope is left.
+class WorkingDirectory {
+ public:
+  explicit WorkingDirectory(const std::filesystem::path& path)
+      : previous_(std::filesystem::current_path()) {
+    std::filesystem::current_path(path);
+  }
+  ~WorkingDirectory() {
+    std::error_code ec;
+    std::filesystem::current_path(previous_, ec);
+  }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
+
+ private:
+  std::filesystem::path previous_;
+};
+
 inline std::string ReadText(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream s;

@@ -15,7 +15,7 @@ void AddConfigOptions(CLI::App& command, ConfigOptions& options) {
       ->take_all()
       ->allow_extra_args(false);
   command.add_flag("--print-config", options.print_config,
-                   "Print the fully resolved config as YAML");
+                   "Print the fully resolved config as YAML and exit (runs nothing)");
 }
 
 config::LoadRequest MakeLoadRequest(const ConfigOptions& options,

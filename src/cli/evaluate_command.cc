@@ -34,7 +34,10 @@ void AddEvaluateCommand(CLI::App& app) {
     const auto config =
         config::Load<eval::SweepConfig>(MakeLoadRequest(options->config, "evaluate"));
     const std::string yaml = config::ToYaml(config);
-    if (options->config.print_config) std::cout << yaml;
+    if (options->config.print_config) {  // print and exit: nothing is run or written
+      std::cout << yaml;
+      return;
+    }
     stages::EvaluateOptions run;
     run.out = options->out.empty() ? std::filesystem::path("artifacts/eval") / (config.name + ".h5")
                                    : options->out;

@@ -33,7 +33,10 @@ void AddTerrainCommand(CLI::App& app) {
     const auto request = MakeLoadRequest(options->config, "terrain");
     const auto config = config::Load<terrain::TerrainConfig>(request);
     const std::string yaml = config::ToYaml(config);
-    if (options->config.print_config) std::cout << yaml;
+    if (options->config.print_config) {  // print and exit: nothing is run or written
+      std::cout << yaml;
+      return;
+    }
     std::optional<std::filesystem::path> picture;
     if (!options->no_picture)
       picture = options->picture.empty()

@@ -48,7 +48,10 @@ void AddTrainExpertCommand(CLI::App& app) {
     const auto config =
         config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
     const std::string yaml = config::ToYaml(config);
-    if (options->config.print_config) std::cout << yaml;
+    if (options->config.print_config) {  // print and exit: nothing is run or written
+      std::cout << yaml;
+      return;
+    }
     stages::TrainExpertOptions run;
     run.out = options->out.empty()
                   ? std::filesystem::path("artifacts/policies") / (config.name + ".h5")

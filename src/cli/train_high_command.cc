@@ -46,7 +46,10 @@ void AddTrainHighCommand(CLI::App& app) {
     const auto config =
         config::Load<hrl::TrainHighConfig>(MakeLoadRequest(options->config, "train_high"));
     const std::string yaml = config::ToYaml(config);
-    if (options->config.print_config) std::cout << yaml;
+    if (options->config.print_config) {  // print and exit: nothing is run or written
+      std::cout << yaml;
+      return;
+    }
     stages::TrainHighOptions run;
     run.out = options->out.empty()
                   ? std::filesystem::path("artifacts/policies") / (config.name + ".h5")

@@ -7,6 +7,8 @@
 
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
@@ -111,4 +113,29 @@ TEST_CASE("mtac usage errors exit non-zero and --help documents the options", "[
   for (const char* option :
        {"--config", "--profile", "--set", "--out", "--picture", "--print-config"})
     CHECK(help.out.find(option) != std::string::npos);
+}
+
+TEST_CASE("--print-config prints the resolved config and runs nothing, for every stage", "[cli]") {
+  mtac::testing::TempDir dir("cli_print_config");
+  const std::string source = MTAC_SOURCE_DIR;
+  const mtac::testing::WorkingDirectory in_source(source);  // profiles are found from there
+  mtac::testing::WriteText(dir / "t.yaml", kSmall);
+  mtac::testing::WriteText(dir / "existing.h5", "previous output");
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"terrain --config " + (dir / "t.yaml").string(), "curriculum:"},
+      {"train-expert --config " + source + "/configs/experts/flat.yaml --profile smoke", "ppo:"},
+      {"train-high --config " + source + "/configs/high_level.yaml --profile smoke", "controller:"},
+      {"evaluate --config " + source + "/configs/sweeps/paper.yaml --profile smoke", "trial:"}};
+  for (const auto& [command, key] : commands) {
+    for (const std::string& out : {(dir / "new.h5").string(), (dir / "existing.h5").string()}) {
+      INFO(command << " --out " << out);
+      const RunResult r = Run(dir, command + " --out " + out + " --print-config");
+      INFO(r.err);
+      CHECK(r.exit_code == 0);
+      CHECK(r.out.find(key) != std::string::npos);
+      CHECK(r.err.empty());
+      CHECK_FALSE(std::filesystem::exists(dir / "new.h5"));
+      CHECK(mtac::testing::ReadText(dir / "existing.h5") == "previous output");
+    }
+  }
 }

@@ -1,4 +1,6 @@
-// Heap allocations in the step loop, counted by a global operator new in this test binary.
+// Heap allocations in the step loop. Every allocation of this test binary (operator new, Eigen's
+// buffers, Simbody's temporaries: all end in malloc, calloc or realloc) goes through the counting
+// entry points below; glibc's own do the work.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -14,13 +16,21 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t size) {
+extern "C" void* __libc_malloc(size_t size);
+extern "C" void* __libc_calloc(size_t count, size_t size);
+extern "C" void* __libc_realloc(void* p, size_t size);
+extern "C" void* malloc(size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+extern "C" void* calloc(size_t count, size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+extern "C" void* realloc(void* p, size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
 
 namespace mtac::sim {
 namespace {
@@ -75,6 +85,10 @@ TEST_CASE("sphere queries of the trimesh surface allocate nothing", "[sim]") {
 // Simbody's operators allocate internal temporaries (measured: realize none, the residual-force
 // operator 10, each multiplyByMInv 6; 34 per physics step with the Delassus refresh every 4th
 // step, docs/simulation.md); mtac's part of the step does not.
+// 34 per physics step, all of them Simbody's (the count of its operators above); any allocation
+// of mtac's in the step would change it.
+constexpr long kSimbodyAllocationsPer20Steps = 20 * 34;
+
 TEST_CASE("stepping a batch allocates only inside Simbody, a fixed amount per step", "[sim]") {
   const auto model = test::AnymalModel();
   const auto field = test::FlatField();
@@ -87,8 +101,8 @@ TEST_CASE("stepping a batch allocates only inside Simbody, a fixed amount per st
     count = g_allocations.load() - before;
   }
   CHECK(counts[0] == counts[1]);  // no growth over time
-  CHECK(counts[0] <= 20 * 40);
-  WARN("heap allocations per physics step (inside Simbody): " << counts[0] / 20.0);
+  WARN("heap allocations in 20 physics steps (inside Simbody): " << counts[0]);
+  CHECK(counts[0] == kSimbodyAllocationsPer20Steps);
 }
 
 }  // namespace

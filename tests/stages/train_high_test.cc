@@ -472,13 +472,13 @@ TEST_CASE("On flat ground the selector learns to prefer the walking expert",
           "[stages][train_high][learning]") {
   const std::string selector = GENERATE(as<std::string>(), "argmax", "categorical");
   INFO("selector " << selector);
-  // The committed flat-ground walker (artifacts/policies/flat.h5) against a barely trained
-  // expert of the same robot and observation layout; both paths are relative to the source
-  // tree, as the policies' configs are.
+  // A flat-ground walker (tests/data/flat_walker.h5: a frozen copy of the flat policy of
+  // 2026-12-17, so that retraining artifacts/policies/flat.h5 does not change this test) against
+  // a barely trained expert of the same robot and observation layout. The walker's config names
+  // its URDF relative to the source tree, so the test runs there (restored on any exit).
   mtac::testing::TempDir dir("train_high_learning");
-  const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(MTAC_SOURCE_DIR);
-  const std::filesystem::path walker = "artifacts/policies/flat.h5";
+  const mtac::testing::WorkingDirectory in_source(MTAC_SOURCE_DIR);
+  const std::filesystem::path walker = "tests/data/flat_walker.h5";
   REQUIRE(std::filesystem::exists(walker));
   TrainExpertConfig weak = LoadPolicy(walker).config;
   weak.name = "weak";
@@ -502,7 +502,6 @@ TEST_CASE("On flat ground the selector learns to prefer the walking expert",
   c.ppo.schedule = "fixed";
   const auto out = dir / "high.h5";
   TrainHigh(c, out, false);
-  std::filesystem::current_path(cwd);
   const auto share = Read<double>(out, "/log/expert_share_flat");
   INFO("share of the walker per iteration: " << ::Catch::Detail::stringify(share));
   CHECK(share.front() < 0.7);
