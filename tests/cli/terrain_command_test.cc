@@ -115,7 +115,8 @@ TEST_CASE("mtac usage errors exit non-zero and --help documents the options", "[
     CHECK(help.out.find(option) != std::string::npos);
 }
 
-TEST_CASE("--print-config prints the resolved config and runs nothing, for every stage", "[cli]") {
+TEST_CASE("the --print-config flag prints the resolved config and runs nothing, for every stage",
+          "[cli]") {
   mtac::testing::TempDir dir("cli_print_config");
   const std::string source = MTAC_SOURCE_DIR;
   const mtac::testing::WorkingDirectory in_source(source);  // profiles are found from there
