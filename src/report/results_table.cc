@@ -104,68 +104,6 @@ std::string ToCsv(const Table& table) {
   return out;
 }
 
-Table ParseCsv(const std::string& text, const std::string& source) {
-  std::vector<std::vector<std::string>> records;
-  std::vector<std::string> record;
-  std::string field;
-  bool in_quotes = false;
-  bool field_started = false;  // the record has at least one field (possibly empty)
-  int line = 1;
-  int quote_line = 0;
-  const auto end_field = [&] {
-    record.push_back(std::move(field));
-    field.clear();
-    field_started = true;
-  };
-  const auto end_record = [&] {
-    if (field_started || !field.empty()) end_field();
-    if (!record.empty()) records.push_back(std::move(record));
-    record.clear();
-    field_started = false;
-  };
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_quotes) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        in_quotes = false;
-      } else {
-        if (c == '\n') ++line;
-        field += c;
-      }
-    } else if (c == '"' && field.empty()) {
-      in_quotes = true;
-      field_started = true;
-      quote_line = line;
-    } else if (c == ',') {
-      end_field();
-    } else if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
-      // CRLF: the '\n' ends the record
-    } else if (c == '\n') {
-      end_record();
-      ++line;
-    } else {
-      field += c;
-    }
-  }
-  if (in_quotes)
-    throw Error(source + ": line " + std::to_string(quote_line) + ": unterminated quoted field");
-  end_record();
-  if (records.empty()) throw Error(source + ": empty CSV (no header)");
-  Table table;
-  table.header = std::move(records[0]);
-  for (size_t r = 1; r < records.size(); ++r) {
-    if (records[r].size() != table.header.size())
-      throw Error(source + ": record " + std::to_string(r + 1) + " has " +
-                  std::to_string(records[r].size()) + " fields, expected " +
-                  std::to_string(table.header.size()));
-    table.rows.push_back(std::move(records[r]));
-  }
-  return table;
-}
-
 std::string EscapeLatex(const std::string& text) {
   std::string out;
   for (char c : text) {

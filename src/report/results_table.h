@@ -26,9 +26,6 @@ struct Table {
 std::string ToMarkdown(const Table& table);
 std::string ToLatex(const Table& table);
 std::string ToCsv(const Table& table);
-// Parses CSV text whose first record is the header; `source` names the text in errors (an
-// unterminated quote, a record with the wrong number of fields, no header).
-Table ParseCsv(const std::string& text, const std::string& source);
 
 // Escapes LaTeX's special characters (\ & % $ # _ { } ~ ^) for text mode.
 std::string EscapeLatex(const std::string& text);

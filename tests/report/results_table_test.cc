@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
+#include "csv_reader.h"
 #include "test_util.h"
 
 using namespace mtac::report;
@@ -30,30 +31,21 @@ TEST_CASE("CSV round-trips every cell, including commas, quotes and line breaks"
   const std::string csv = ToCsv(t);
   CHECK(csv.find("\"[49%, 94%]\"") != std::string::npos);
   CHECK(csv.find("\"says \"\"hi\"\", twice\"") != std::string::npos);
-  const Table back = ParseCsv(csv, "sample.csv");
-  CHECK(back.header == t.header);
-  CHECK(back.rows == t.rows);
-  // CRLF line ends read the same.
-  std::string crlf;
-  for (char c : std::string("a,b\n1,\"x,y\"\n"))
-    crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-  const Table windows = ParseCsv(crlf, "crlf.csv");
-  CHECK(windows.header == std::vector<std::string>{"a", "b"});
-  CHECK(windows.rows == std::vector<std::vector<std::string>>{{"1", "x,y"}});
+  // Read back by the tests' own RFC 4180 reader (tests/csv_reader.h).
+  const auto back = mtac::testing::ReadCsvRecords(csv);
+  REQUIRE(back.size() == 1 + t.rows.size());
+  CHECK(back.front() == t.header);
+  CHECK(std::vector<std::vector<std::string>>(back.begin() + 1, back.end()) == t.rows);
   // A one-column table with an empty cell keeps its row.
   Table single;
   single.header = {"only"};
   single.AddRow({""});
   single.AddRow({"x"});
-  CHECK(ParseCsv(ToCsv(single), "single.csv").rows == single.rows);
+  CHECK(mtac::testing::ReadCsvRecords(ToCsv(single)) ==
+        std::vector<std::vector<std::string>>{{"only"}, {""}, {"x"}});
 }
 
-TEST_CASE("Bad CSV is an error naming the source and the record", "[eval][table]") {
-  CHECK_THROWS_WITH(ParseCsv("a,b\n1,2,3\n", "bad.csv"),
-                    Catch::Contains("bad.csv: record 2 has 3 fields, expected 2"));
-  CHECK_THROWS_WITH(ParseCsv("a,b\n1,\"open\n", "open.csv"),
-                    Catch::Contains("open.csv: line 2: unterminated quoted field"));
-  CHECK_THROWS_WITH(ParseCsv("", "empty.csv"), Catch::Contains("empty.csv: empty CSV"));
+TEST_CASE("A row of the wrong width is an error", "[eval][table]") {
   Table t;
   t.header = {"a", "b"};
   CHECK_THROWS_AS(t.AddRow({"1"}), mtac::Error);

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
+#include "csv_reader.h"
 #include "policy/policy_file.h"
 #include "policy/train_expert_config.h"
 #include "report/report_data.h"
@@ -265,11 +266,11 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
         "| Generalized PPO | Stairs | 100% | 1.75 | not run | - | 0 | 13% | - | - | - | - | - |");
 
   // The CSV holds the same cells as the Markdown.
-  const report::Table csv = report::ParseCsv(testing::ReadText(o.out / "table_stairs.csv"), "csv");
-  REQUIRE(csv.rows.size() == 8);
-  CHECK(csv.header[4] == "C.R.");
-  CHECK(csv.rows[2][5] == "[21%, 94%]");
-  CHECK(csv.rows[2][6] == "3");
+  const auto csv = testing::ReadCsvRecords(testing::ReadText(o.out / "table_stairs.csv"));
+  REQUIRE(csv.size() == 1 + 8);
+  CHECK(csv[0][4] == "C.R.");
+  CHECK(csv[3][5] == "[21%, 94%]");
+  CHECK(csv[3][6] == "3");
   const std::string tex = testing::ReadText(o.out / "table_stairs.tex");
   CHECK(tex.find("MTAC & Stairs & 100\\% & 0.75 & 67\\% & [21\\%, 94\\%] & 3 & 100\\%") !=
         std::string::npos);
@@ -283,13 +284,12 @@ TEST_CASE("report writes the tables, figures and README of an evaluation", "[sta
                  "steps 0% | not reported |") != std::string::npos);
 
   // Raw numbers per cell.
-  const report::Table raw =
-      report::ParseCsv(testing::ReadText(o.out / "completion_rates.csv"), "raw");
-  REQUIRE(raw.rows.size() == 5);
-  CHECK(raw.rows[1][0] == "expert");
-  CHECK(raw.rows[1][5] == "3");
-  CHECK(raw.rows[1][6] == "2");
-  CHECK(raw.rows[1][10] == "1");
+  const auto raw = testing::ReadCsvRecords(testing::ReadText(o.out / "completion_rates.csv"));
+  REQUIRE(raw.size() == 1 + 5);
+  CHECK(raw[2][0] == "expert");
+  CHECK(raw[2][5] == "3");
+  CHECK(raw[2][6] == "2");
+  CHECK(raw[2][10] == "1");
 
   // README: tables first, then figures, then how it was produced; notes for skipped files.
   const std::string readme = testing::ReadText(o.out / "README.md");
