@@ -1,7 +1,7 @@
 # Flat-ground walking (the milestone of the train-expert issue): legged_gym's ANYmal C flat task
-# (facts sections 2-4: flat reward scales, commands resampled every 4 s, yaw-rate commands) on a
-# plane, with the initial action std lowered to 0.3 (learning_lessons.md: at 1.0 the positive
-# reward clip hides every learning signal).
+# (docs/previous_work.md, sections 2-4: flat reward scales, commands resampled every 4 s, yaw-rate
+# commands) on a plane, with the initial action std lowered to 0.3 (learning_lessons.md: at 1.0
+# the positive reward clip hides every learning signal).
 # Gait (docs/training.md, "Flat ground"): the feet-air-time scale is raised to 10 while the robot
 # learns to walk (iterations 451-651). From iteration 2001 the reward is no longer clipped at zero:
 # the clip had hidden the air-time penalty of every touch-down, which outweighs a step's positive

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Writes configs/robots/anymal_c.urdf from previous_work_facts.md section 6 (no dependencies).
+"""Writes configs/robots/anymal_c.urdf from docs/previous_work.md, section 6 (no dependencies).
 
 Legs follow the raw URDF chain (6.2) with the raw link inertials (6.3) and the collision shapes
-(6.5). The base's 41 fixed links are not listed individually in the facts, so the base link here
-carries the merged base of 6.4 minus the four HAA drives, which stay separate fixed links: merging
-them back (as the loader does) reproduces 6.4's base mass, COM and inertia.
+(6.5). The base's 41 fixed links are not listed individually in docs/previous_work.md, so the base
+link here carries the merged base of 6.4 minus the four HAA drives, which stay separate fixed
+links: merging them back (as the loader does) reproduces 6.4's base mass, COM and inertia.
 Usage: python3 configs/robots/make_anymal_c_urdf.py > configs/robots/anymal_c.urdf
 """
 import math
@@ -65,7 +65,7 @@ def mirror(d, leg, foot=False):
 
 
 LEGS = ['LF', 'LH', 'RF', 'RH']
-SIGN = {  # per leg: values from the facts table 6.2
+SIGN = {  # per leg: values from the table of docs/previous_work.md, section 6.2
     'LF': dict(haa_xyz=(0.2999, 0.104, 0), haa_rpy=(R150, 0, 0), hip_rpy=(-R150, 0, 0), hfe_xyz=(0.0599, 0.08381, 0), z=PI / 2, ax=(1, 1, 1), foot=(0.08795, 0.01305)),
     'RF': dict(haa_xyz=(0.2999, -0.104, 0), haa_rpy=(-R150, 0, 0), hip_rpy=(R150, 0, 0), hfe_xyz=(0.0599, -0.08381, 0), z=-PI / 2, ax=(1, -1, -1), foot=(0.08795, -0.01305)),
     'LH': dict(haa_xyz=(-0.2999, 0.104, 0), haa_rpy=(-R150, 0, -PI), hip_rpy=(-R150, 0, -PI), hfe_xyz=(-0.0599, 0.08381, 0), z=PI / 2, ax=(-1, 1, 1), foot=(-0.08795, 0.01305)),

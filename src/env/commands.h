@@ -1,7 +1,7 @@
 #pragma once
-// Velocity commands (facts section 2.4): forward and lateral velocity and yaw rate (or a heading
-// turned into a yaw rate), drawn uniformly from config ranges and resampled every
-// resampling_time_s; planar commands of norm <= small_command_threshold_mps are zeroed.
+// Velocity commands (docs/previous_work.md, section 2.4): forward and lateral velocity and yaw
+// rate (or a heading turned into a yaw rate), drawn uniformly from config ranges and resampled
+// every resampling_time_s; planar commands of norm <= small_command_threshold_mps are zeroed.
 
 #include <array>
 

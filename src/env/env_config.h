@@ -1,7 +1,8 @@
 #pragma once
 // Configuration of the locomotion environment (YAML section `env` of a training config):
 // terrain and its curriculum, episode and commands, observations, rewards, terminations, resets
-// and domain randomisation. Defaults are legged_gym's ANYmal C rough settings (facts 1.6-4).
+// and domain randomisation. Defaults are legged_gym's ANYmal C rough settings
+// (docs/previous_work.md, sections 1.6-4).
 
 #include <array>
 #include <string>
@@ -17,7 +18,7 @@ namespace mtac::env {
 struct TerrainUse {
   // A terrain artifact (artifacts/terrain/NAME.h5), or "plane" for flat ground.
   std::string file = "plane";
-  bool curriculum = true;          // the game-inspired promotion/demotion rule (facts 1.7)
+  bool curriculum = true;          // the game-inspired rule (docs/previous_work.md, section 1.7)
   int max_init_terrain_level = 5;  // initial levels drawn from {0..this} with the curriculum
   double spawn_jitter_m = 1.0;  // uniform +-jitter in x and y around the tile origin (tiles only)
   template <class V>

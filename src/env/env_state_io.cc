@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/rng_io.h"
 #include "env/locomotion_env.h"
 
 namespace mtac::env {
@@ -65,6 +66,22 @@ void GetMatrices(const h5::Reader& r, const std::string& name, int num, F get) {
   }
 }
 
+// One value per robot in a (num) dataset of T.
+template <class T, class F>
+void PutColumn(h5::Writer& w, const std::string& name, int num, F get) {
+  std::vector<T> data(static_cast<size_t>(num));
+  for (int i = 0; i < num; ++i) data[static_cast<size_t>(i)] = static_cast<T>(get(i));
+  w.WriteArray(name, data);
+}
+
+template <class T, class F>
+void GetColumn(const h5::Reader& r, const std::string& name, int num, F set) {
+  const std::vector<T> data = r.ReadArray<T>(name).data;
+  if (data.size() != static_cast<size_t>(num))
+    throw Error(r.path().string() + ": " + name + ": expected " + std::to_string(num) + " robots");
+  for (int i = 0; i < num; ++i) set(i, data[static_cast<size_t>(i)]);
+}
+
 template <class T>
 void Copy(const std::vector<T>& from, double* to) {
   std::copy(from.begin(), from.end(), to);
@@ -85,29 +102,27 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
   w.WriteScalar(g + "/global_step", static_cast<int64_t>(global_step_));
   w.WriteArray(g + "/observations", observations_.data(),
                {static_cast<hsize_t>(n), static_cast<hsize_t>(observation_size_)});
-  std::vector<uint64_t> rng_state(static_cast<size_t>(n) * 4);
-  for (int i = 0; i < n; ++i)
-    std::copy_n(robots_[i].rng.state().begin(), 4, rng_state.begin() + 4 * i);
-  w.WriteArray(g + "/rng_state", rng_state.data(), {static_cast<hsize_t>(n), 4});
-  PutRows(w, g + "/robot_scalars", n, 15, [&](int i, double* o) {
-    const Robot& r = robots_[i];
-    const double v[15] = {r.rng.has_cached_normal() ? 1.0 : 0.0,
-                          r.rng.cached_normal(),
-                          double(r.level),
-                          double(r.column),
-                          r.origin_G.x(),
-                          r.origin_G.y(),
-                          r.origin_G.z(),
-                          r.command.lin_vel_x_mps,
-                          r.command.lin_vel_y_mps,
-                          r.command.ang_vel_yaw_rad_per_s,
-                          r.command.heading_rad,
-                          double(r.fixed_command),
-                          double(r.episode_step),
-                          double(r.fixed_start),
-                          r.start_yaw_rad};
-    std::copy_n(v, 15, o);
-  });
+  w.SetAttribute(g, "layout_version", static_cast<int64_t>(kEnvStateLayoutVersion));
+  std::vector<const Rng*> rngs;
+  for (const Robot& r : robots_) rngs.push_back(&r.rng);
+  WriteRngs(w, g + "/rng", rngs);
+  const std::string rb = g + "/robot/";
+  PutColumn<int64_t>(w, rb + "level", n, [&](int i) { return robots_[i].level; });
+  PutColumn<int64_t>(w, rb + "column", n, [&](int i) { return robots_[i].column; });
+  PutRows(w, rb + "origin_G_m", n, 3,
+          [&](int i, double* o) { Eigen::Map<Eigen::Vector3d>{o} = robots_[i].origin_G; });
+  PutColumn<double>(w, rb + "command/lin_vel_x_mps", n,
+                    [&](int i) { return robots_[i].command.lin_vel_x_mps; });
+  PutColumn<double>(w, rb + "command/lin_vel_y_mps", n,
+                    [&](int i) { return robots_[i].command.lin_vel_y_mps; });
+  PutColumn<double>(w, rb + "command/ang_vel_yaw_rad_per_s", n,
+                    [&](int i) { return robots_[i].command.ang_vel_yaw_rad_per_s; });
+  PutColumn<double>(w, rb + "command/heading_rad", n,
+                    [&](int i) { return robots_[i].command.heading_rad; });
+  PutColumn<uint8_t>(w, rb + "fixed_command", n, [&](int i) { return robots_[i].fixed_command; });
+  PutColumn<int64_t>(w, rb + "episode_step", n, [&](int i) { return robots_[i].episode_step; });
+  PutColumn<uint8_t>(w, rb + "fixed_start", n, [&](int i) { return robots_[i].fixed_start; });
+  PutColumn<double>(w, rb + "start_yaw_rad", n, [&](int i) { return robots_[i].start_yaw_rad; });
   PutRows(w, g + "/start_p_GB_G", n, 3,
           [&](int i, double* o) { Eigen::Map<Eigen::Vector3d>{o} = robots_[i].start_p_GB_G; });
   PutRows(w, g + "/track_heading", n, 1,
@@ -141,17 +156,17 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
           [&](int i, double* o) { Copy(batch_.data(i).u_initial, o); });
   PutRows(w, g + "/sim/joint_target_rad", n, nj,
           [&](int i, double* o) { Copy(batch_.data(i).joint_target_rad, o); });
-  PutRows(w, g + "/sim/scalars", n, 7, [&](int i, double* o) {
-    const sim::RobotData& d = batch_.data(i);
-    const double v[7] = {d.friction,
-                         d.added_base_mass_kg,
-                         d.time_s,
-                         double(d.num_steps),
-                         double(d.num_cached_points),
-                         double(d.delassus_age),
-                         double(d.num_touching_points)};
-    std::copy_n(v, 7, o);
-  });
+  const auto data = [&](int i) -> const sim::RobotData& { return batch_.data(i); };
+  PutColumn<double>(w, g + "/sim/friction", n, [&](int i) { return data(i).friction; });
+  PutColumn<double>(w, g + "/sim/added_base_mass_kg", n,
+                    [&](int i) { return data(i).added_base_mass_kg; });
+  PutColumn<double>(w, g + "/sim/time_s", n, [&](int i) { return data(i).time_s; });
+  PutColumn<int64_t>(w, g + "/sim/num_steps", n, [&](int i) { return data(i).num_steps; });
+  PutColumn<int64_t>(w, g + "/sim/num_cached_points", n,
+                     [&](int i) { return data(i).num_cached_points; });
+  PutColumn<int64_t>(w, g + "/sim/delassus_age", n, [&](int i) { return data(i).delassus_age; });
+  PutColumn<int64_t>(w, g + "/sim/num_touching_points", n,
+                     [&](int i) { return data(i).num_touching_points; });
   PutRows(w, g + "/sim/cached_points", n, sim::kMaxContactPoints, [&](int i, double* o) {
     std::copy_n(batch_.data(i).cached_points.begin(), sim::kMaxContactPoints, o);
   });
@@ -181,25 +196,41 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   const int nf = model_->num_feet();
   const int nb = model_->num_bodies();
   const int nq = model_->nq, nu = model_->nu, nj = model_->num_joints;
-  const auto rng_state = r.ReadArray<uint64_t>(g + "/rng_state");
-  if (rng_state.size() != static_cast<size_t>(n) * 4)
-    throw Error(r.path().string() + ": " + g + "/rng_state: expected " + std::to_string(n) +
-                " robots");
+  // Layout 1 (files before 2026-12-17) packed these scalars as unnamed matrix columns.
+  const bool named =
+      r.HasAttribute(g, "layout_version") && r.GetIntAttribute(g, "layout_version") >= 2;
   const auto observations = r.ReadArray<float>(g + "/observations");
   if (observations.size() != observations_.size())
     throw Error(r.path().string() + ": " + g +
                 "/observations: size does not match this environment");
   // Simulator first: the added mass selects the Simbody instance and resets the contact cache.
-  GetRows(r, g + "/sim/scalars", n, 7, [&](int i, const double* v) {
-    batch_.SetAddedBaseMass(i, v[1]);
-    sim::RobotData& d = batch_.mutable_data(i);
-    d.friction = v[0];
-    d.time_s = v[2];
-    d.num_steps = static_cast<long>(v[3]);
-    d.num_cached_points = static_cast<int>(v[4]);
-    d.delassus_age = static_cast<int>(v[5]);
-    d.num_touching_points = static_cast<int>(v[6]);
-  });
+  if (named) {
+    GetColumn<double>(r, g + "/sim/added_base_mass_kg", n,
+                      [&](int i, double v) { batch_.SetAddedBaseMass(i, v); });
+    const auto data = [&](int i) -> sim::RobotData& { return batch_.mutable_data(i); };
+    GetColumn<double>(r, g + "/sim/friction", n, [&](int i, double v) { data(i).friction = v; });
+    GetColumn<double>(r, g + "/sim/time_s", n, [&](int i, double v) { data(i).time_s = v; });
+    GetColumn<int64_t>(r, g + "/sim/num_steps", n,
+                       [&](int i, int64_t v) { data(i).num_steps = static_cast<long>(v); });
+    GetColumn<int64_t>(r, g + "/sim/num_cached_points", n,
+                       [&](int i, int64_t v) { data(i).num_cached_points = static_cast<int>(v); });
+    GetColumn<int64_t>(r, g + "/sim/delassus_age", n,
+                       [&](int i, int64_t v) { data(i).delassus_age = static_cast<int>(v); });
+    GetColumn<int64_t>(r, g + "/sim/num_touching_points", n, [&](int i, int64_t v) {
+      data(i).num_touching_points = static_cast<int>(v);
+    });
+  } else {
+    GetRows(r, g + "/sim/scalars", n, 7, [&](int i, const double* v) {
+      batch_.SetAddedBaseMass(i, v[1]);
+      sim::RobotData& d = batch_.mutable_data(i);
+      d.friction = v[0];
+      d.time_s = v[2];
+      d.num_steps = static_cast<long>(v[3]);
+      d.num_cached_points = static_cast<int>(v[4]);
+      d.delassus_age = static_cast<int>(v[5]);
+      d.num_touching_points = static_cast<int>(v[6]);
+    });
+  }
   GetRows(r, g + "/sim/q", n, nq,
           [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).q); });
   GetRows(r, g + "/sim/u", n, nu,
@@ -236,21 +267,10 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   // Environment.
   global_step_ = r.ReadScalar<int64_t>(g + "/global_step");
   std::copy(observations.data.begin(), observations.data.end(), observations_.begin());
-  for (int i = 0; i < n; ++i)
-    robots_[i].rng.set_state({rng_state.data[4 * i], rng_state.data[4 * i + 1],
-                              rng_state.data[4 * i + 2], rng_state.data[4 * i + 3]});
-  GetRows(r, g + "/robot_scalars", n, 15, [&](int i, const double* v) {
-    Robot& rb = robots_[i];
-    rb.rng.set_cached_normal(v[0] != 0.0, v[1]);
-    rb.level = static_cast<int>(v[2]);
-    rb.column = static_cast<int>(v[3]);
-    rb.origin_G = Eigen::Vector3d(v[4], v[5], v[6]);
-    rb.command = {v[7], v[8], v[9], v[10]};
-    rb.fixed_command = v[11] != 0.0;
-    rb.episode_step = static_cast<long>(v[12]);
-    rb.fixed_start = v[13] != 0.0;
-    rb.start_yaw_rad = v[14];
-  });
+  if (named)
+    LoadNamedRobotState(r, g);
+  else
+    LoadPackedRobotState(r, g);
   GetRows(r, g + "/start_p_GB_G", n, 3, [&](int i, const double* v) {
     robots_[i].start_p_GB_G = Eigen::Map<const Eigen::Vector3d>(v);
   });
@@ -279,6 +299,60 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   });
   stats_ = EnvStatistics{};
   ClearLevelStatistics();
+}
+
+void LocomotionEnv::LoadNamedRobotState(const h5::Reader& r, const std::string& g) {
+  const int n = config_.num_envs;
+  std::vector<Rng*> rngs;
+  for (Robot& rb : robots_) rngs.push_back(&rb.rng);
+  ReadRngs(r, g + "/rng", rngs);
+  const std::string rb = g + "/robot/";
+  GetColumn<int64_t>(r, rb + "level", n,
+                     [&](int i, int64_t v) { robots_[i].level = static_cast<int>(v); });
+  GetColumn<int64_t>(r, rb + "column", n,
+                     [&](int i, int64_t v) { robots_[i].column = static_cast<int>(v); });
+  GetRows(r, rb + "origin_G_m", n, 3, [&](int i, const double* v) {
+    robots_[i].origin_G = Eigen::Map<const Eigen::Vector3d>(v);
+  });
+  GetColumn<double>(r, rb + "command/lin_vel_x_mps", n,
+                    [&](int i, double v) { robots_[i].command.lin_vel_x_mps = v; });
+  GetColumn<double>(r, rb + "command/lin_vel_y_mps", n,
+                    [&](int i, double v) { robots_[i].command.lin_vel_y_mps = v; });
+  GetColumn<double>(r, rb + "command/ang_vel_yaw_rad_per_s", n,
+                    [&](int i, double v) { robots_[i].command.ang_vel_yaw_rad_per_s = v; });
+  GetColumn<double>(r, rb + "command/heading_rad", n,
+                    [&](int i, double v) { robots_[i].command.heading_rad = v; });
+  GetColumn<uint8_t>(r, rb + "fixed_command", n,
+                     [&](int i, uint8_t v) { robots_[i].fixed_command = v != 0; });
+  GetColumn<int64_t>(r, rb + "episode_step", n,
+                     [&](int i, int64_t v) { robots_[i].episode_step = static_cast<long>(v); });
+  GetColumn<uint8_t>(r, rb + "fixed_start", n,
+                     [&](int i, uint8_t v) { robots_[i].fixed_start = v != 0; });
+  GetColumn<double>(r, rb + "start_yaw_rad", n,
+                    [&](int i, double v) { robots_[i].start_yaw_rad = v; });
+}
+
+void LocomotionEnv::LoadPackedRobotState(const h5::Reader& r, const std::string& g) {
+  const int n = config_.num_envs;
+  const auto rng_state = r.ReadArray<uint64_t>(g + "/rng_state");
+  if (rng_state.size() != static_cast<size_t>(n) * 4)
+    throw Error(r.path().string() + ": " + g + "/rng_state: expected " + std::to_string(n) +
+                " robots");
+  for (int i = 0; i < n; ++i)
+    robots_[i].rng.set_state({rng_state.data[4 * i], rng_state.data[4 * i + 1],
+                              rng_state.data[4 * i + 2], rng_state.data[4 * i + 3]});
+  GetRows(r, g + "/robot_scalars", n, 15, [&](int i, const double* v) {
+    Robot& rb = robots_[i];
+    rb.rng.set_cached_normal(v[0] != 0.0, v[1]);
+    rb.level = static_cast<int>(v[2]);
+    rb.column = static_cast<int>(v[3]);
+    rb.origin_G = Eigen::Vector3d(v[4], v[5], v[6]);
+    rb.command = {v[7], v[8], v[9], v[10]};
+    rb.fixed_command = v[11] != 0.0;
+    rb.episode_step = static_cast<long>(v[12]);
+    rb.fixed_start = v[13] != 0.0;
+    rb.start_yaw_rad = v[14];
+  });
 }
 
 }  // namespace mtac::env

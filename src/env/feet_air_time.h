@@ -1,7 +1,8 @@
 #pragma once
-// legged_gym's feet-air-time bookkeeping (facts section 3.1) for one robot: a foot is in contact
-// when its vertical contact force exceeds 1 N; the filtered contact is this step's OR the last
-// step's; a first contact is a filtered contact while the accumulated air time is positive.
+// legged_gym's feet-air-time bookkeeping (docs/previous_work.md, section 3.1) for one robot: a
+// foot is in contact when its vertical contact force exceeds 1 N; the filtered contact is this
+// step's OR the last step's; a first contact is a filtered contact while the accumulated air time
+// is positive.
 
 #include <vector>
 

@@ -217,8 +217,9 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   const int proprio = ProprioceptiveSize(num_dofs_);
   WriteProprioceptiveObservation(config_.observations, in, r.rng, row.first(proprio));
   if (config_.observations.measure_heights) {
-    // Grid points rotated by the base yaw only and offset by the base position (facts 1.8);
-    // heights are the bilinear surface (legged_gym takes the lowest of three vertices).
+    // Grid points rotated by the base yaw only and offset by the base position
+    // (docs/previous_work.md, section 1.8); heights are the bilinear surface (legged_gym takes
+    // the lowest of three vertices).
     const Eigen::Vector3d p = sim::p_GB_G(d);
     const Eigen::Vector3d forward = R_GB.col(0);
     const double yaw = std::atan2(forward.y(), forward.x());

@@ -1,12 +1,13 @@
 #pragma once
 // The locomotion environment: a batch of simulated quadrupeds on one terrain, tracking velocity
-// commands (legged_gym's LeggedRobot, facts sections 1.6-4), behind the VecEnv interface.
+// commands (legged_gym's LeggedRobot, docs/previous_work.md, sections 1.6-4), behind the VecEnv
+// interface.
 //
-// Per step (facts 2.8): clip actions, set PD targets, one control step of the simulator, then for
-// each robot: command resampling and heading, pushes, terminations (base contact; time-out
-// flagged separately), rewards, resets of ended episodes (curriculum, new state, new command), and
-// the observation of the (possibly new) state. Every robot draws from its own stream
-// MakeRng(seed, "env", robot), so results never depend on the thread count.
+// Per step (docs/previous_work.md, section 2.8): clip actions, set PD targets, one control step
+// of the simulator, then for each robot: command resampling and heading, pushes, terminations
+// (base contact; time-out flagged separately), rewards, resets of ended episodes (curriculum, new
+// state, new command), and the observation of the (possibly new) state. Every robot draws from
+// its own stream MakeRng(seed, "env", robot), so results never depend on the thread count.
 
 #include <array>
 #include <memory>
@@ -79,7 +80,9 @@ class LocomotionEnv final : public VecEnv {
   EnvStatistics TakeStatistics();
   // The complete state of every robot and of the simulator (env_state_io.cc), so that training
   // resumed from a checkpoint continues exactly as the uninterrupted run. LoadState expects an
-  // environment built with the same config, model and terrain.
+  // environment built with the same config, model and terrain. Layout kEnvStateLayoutVersion
+  // (docs/checkpoint_schema.md): one named dataset per quantity; LoadState also reads layout 1,
+  // which packed the per-robot scalars into unnamed matrix columns.
   void SaveState(h5::Writer& writer, const std::string& group) const;
   void LoadState(const h5::Reader& reader, const std::string& group);
   const EnvConfig& config() const { return config_; }
@@ -106,7 +109,11 @@ class LocomotionEnv final : public VecEnv {
   // Torques (N m, DOF order) the PD law applies at the end of the last step.
   std::span<const double> torques(int i) const { return robots_[i].torque_Nm; }
 
+  static constexpr int kEnvStateLayoutVersion = 2;
+
  private:
+  void LoadNamedRobotState(const h5::Reader& reader, const std::string& group);
+  void LoadPackedRobotState(const h5::Reader& reader, const std::string& group);
   struct Robot {
     Rng rng;
     int level = 0;   // terrain row

@@ -1,5 +1,6 @@
 #pragma once
-// The proprioceptive observation of facts section 2.2, with its scales, uniform noise and clip:
+// The proprioceptive observation of docs/previous_work.md, section 2.2, with its scales, uniform
+// noise and clip:
 //   [0, 3)   v_GB_B * lin_vel           [3, 6)  w_GB_B * ang_vel     [6, 9) g_B (projected gravity)
 //   [9, 12)  (cmd v_x, v_y) * lin_vel, cmd yaw rate * ang_vel
 //   [12, 12 + n)      (q - q_default) * dof_pos

@@ -1,6 +1,7 @@
 #pragma once
-// Reward scales and parameters (facts section 3). Every scale is multiplied by the policy dt once;
-// a scale of 0 switches its term off. Defaults are legged_gym's ANYmal C rough values.
+// Reward scales and parameters (docs/previous_work.md, section 3). Every scale is multiplied by
+// the policy dt once; a scale of 0 switches its term off. Defaults are legged_gym's ANYmal C
+// rough values.
 
 #include "core/config.h"
 

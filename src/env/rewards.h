@@ -1,7 +1,7 @@
 #pragma once
-// The reward terms of facts section 3.1 at one policy step of one robot. Each term is computed
-// unscaled; the reward is sum_i scale_i * dt * term_i, clipped at zero when only_positive_rewards
-// is on, with the termination term added after the clip (as legged_gym).
+// The reward terms of docs/previous_work.md, section 3.1 at one policy step of one robot. Each
+// term is computed unscaled; the reward is sum_i scale_i * dt * term_i, clipped at zero when
+// only_positive_rewards is on, with the termination term added after the clip (as legged_gym).
 
 #include <array>
 #include <span>

@@ -1,7 +1,7 @@
 #pragma once
-// legged_gym's game-inspired terrain curriculum (facts section 1.7), applied to a robot whose
-// episode just ended: promoted past half a tile, demoted when it walked less than half the
-// commanded distance, re-sampled uniformly once past the top level.
+// legged_gym's game-inspired terrain curriculum (docs/previous_work.md, section 1.7), applied to
+// a robot whose episode just ended: promoted past half a tile, demoted when it walked less than
+// half the commanded distance, re-sampled uniformly once past the top level.
 
 #include "core/rng.h"
 

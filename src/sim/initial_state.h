@@ -1,8 +1,8 @@
 #pragma once
-// Randomised initial states as the previous work resets robots (facts section 2.5): joint angles
-// q_default x U(0.5, 1.5) per joint (so zero defaults stay zero), joint rates 0, base at
-// origin + (U(-1, 1), U(-1, 1), 0.6) m with identity orientation, and each of the six base
-// velocity components (linear and angular, world frame) ~ U(-0.5, 0.5).
+// Randomised initial states as the previous work resets robots (docs/previous_work.md,
+// section 2.5): joint angles q_default x U(0.5, 1.5) per joint (so zero defaults stay zero),
+// joint rates 0, base at origin + (U(-1, 1), U(-1, 1), 0.6) m with identity orientation, and each
+// of the six base velocity components (linear and angular, world frame) ~ U(-0.5, 0.5).
 
 #include "core/rng.h"
 #include "sim/robot_data.h"

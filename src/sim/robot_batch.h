@@ -59,7 +59,7 @@ class RobotBatch {
   void SetInitialState(int robot, const InitialState& state);
   void Reset(int robot);
 
-  // Domain randomisation hooks (facts section 4).
+  // Domain randomisation hooks (docs/previous_work.md, section 4).
   void SetFriction(int robot, double friction);
   // Added base mass (kg), rounded to config.added_mass_step_kg; takes effect immediately.
   void SetAddedBaseMass(int robot, double added_mass_kg);

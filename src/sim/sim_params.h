@@ -3,7 +3,8 @@
 // the field lists (Visit) are in sim_config.h, which needs C++20. This header is plain C++17 so
 // that the translation units including Simbody 3.7 (whose index types break C++20's rewritten
 // comparisons) can read the parameters. Defaults reproduce the previous work (legged_gym ANYmal C
-// rough, facts sections 2 and 6) with the coupled implicit contact of docs/simulation.md.
+// rough, docs/previous_work.md, sections 2 and 6) with the coupled implicit contact of
+// docs/simulation.md.
 
 #include <string>
 #include <vector>
@@ -39,7 +40,8 @@ struct SimConfig {
   double dt_s = 0.005;                                // physics step
   int decimation = 4;                                 // physics steps per control step (50 Hz)
   double gravity_mps2 = 9.81;                         // along -z of the world frame G
-  // DOF order of actions, observations and logs (facts 2: LF, LH, RF, RH x HAA, HFE, KFE).
+  // DOF order of actions, observations and logs (docs/previous_work.md, section 6.1: LF, LH, RF,
+  // RH x HAA, HFE, KFE).
   std::vector<std::string> joint_names = {"LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA",
                                           "LH_HFE", "LH_KFE", "RF_HAA", "RF_HFE",
                                           "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"};

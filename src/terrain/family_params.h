@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of each terrain family as functions of difficulty d in [0, 1]. Defaults are the
-// previous work's (legged_gym make_terrain, facts section 1.3); `bumps` is the paper's bumpy
-// terrain, whose bump height range grows with difficulty.
+// previous work's (legged_gym make_terrain, docs/previous_work.md, section 1.3); `bumps` is the
+// paper's bumpy terrain, whose bump height range grows with difficulty.
 
 #include <string>
 #include <vector>

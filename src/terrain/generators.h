@@ -1,8 +1,8 @@
 #pragma once
 // Tile generators with the semantics of Isaac Gym's terrain_utils and legged_gym's own gap and pit
-// (facts section 1.4), including their integer truncations. Lengths are in meters and heights in
-// meters; each converts to pixels and height units exactly as the original does
-// (int(value / scale), truncating toward zero). Random draws use the given Rng.
+// (docs/previous_work.md, section 1.4), including their integer truncations. Lengths are in
+// meters and heights in meters; each converts to pixels and height units exactly as the original
+// does (int(value / scale), truncating toward zero). Random draws use the given Rng.
 
 #include "core/rng.h"
 #include "terrain/tile_raster.h"

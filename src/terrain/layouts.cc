@@ -37,7 +37,8 @@ TerrainMap Compose(const TerrainConfig& config, int num_rows, int num_cols,
   f.origin_y_m = -border * r.horizontal_scale_m;
   f.height_m.assign(static_cast<size_t>(f.nx) * f.ny, 0.0f);
 
-  // The central 2 m x 2 m of a tile, in tile pixels, for the spawn height (facts 1.6).
+  // The central 2 m x 2 m of a tile, in tile pixels, for the spawn height
+  // (docs/previous_work.md, section 1.6).
   const int sx0 = static_cast<int>((r.tile_length_m / 2.0 - 1) / r.horizontal_scale_m);
   const int sx1 = static_cast<int>((r.tile_length_m / 2.0 + 1) / r.horizontal_scale_m);
   const int sy0 = static_cast<int>((r.tile_width_m / 2.0 - 1) / r.horizontal_scale_m);

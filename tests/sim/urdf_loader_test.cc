@@ -1,4 +1,5 @@
-// URDF loading: fixed-joint merging against hand-computed values, ANYmal C facts, bad input.
+// URDF loading: fixed-joint merging against hand-computed values, the ANYmal C values of
+// docs/previous_work.md (section 6), bad input.
 #include <catch2/catch.hpp>
 
 #include <fstream>

@@ -108,14 +108,17 @@ TEST_CASE("Resuming after k iterations equals the uninterrupted run bit for bit"
   }
   CHECK(a.ReadScalar<double>("/optimizer/learning_rate") ==
         b.ReadScalar<double>("/optimizer/learning_rate"));
-  for (const char* name :
-       {"/env_state/sim/q", "/env_state/sim/u", "/env_state/robot_scalars", "/env_state/action",
-        "/log/mean_step_reward", "/log/kl", "/log/lin_vel_error_mps"}) {
+  for (const char* name : {"/env_state/sim/q", "/env_state/sim/u", "/env_state/sim/time_s",
+                           "/env_state/action", "/env_state/robot/episode_step",
+                           "/env_state/robot/command/lin_vel_x_mps", "/env_state/rng/cached_normal",
+                           "/log/mean_step_reward", "/log/kl", "/log/lin_vel_error_mps"}) {
     INFO(name);
     CHECK(a.ReadArray<double>(name).data == b.ReadArray<double>(name).data);
   }
   CHECK(a.ReadArray<float>("/env_state/observations").data ==
         b.ReadArray<float>("/env_state/observations").data);
+  CHECK(a.ReadArray<uint64_t>("/env_state/rng/state").data ==
+        b.ReadArray<uint64_t>("/env_state/rng/state").data);
 }
 
 TEST_CASE("A run from before the per-level curriculum columns resumes, with them unknown",

@@ -1,5 +1,5 @@
 // Tile generators against values worked out by hand from the previous work's formulas
-// (facts section 1.3-1.4), 80 x 80 px tiles of 0.1 m, height unit 0.005 m.
+// (docs/previous_work.md, sections 1.3-1.4), 80 x 80 px tiles of 0.1 m, height unit 0.005 m.
 
 #include "terrain/generators.h"
 
@@ -63,7 +63,7 @@ TEST_CASE("Pyramid slope at d = 0.5: 160-unit tent clipped to a 62-unit plateau"
   CHECK(t.at(10, 40) == static_cast<int>(160 * (10 / 40.0) * 1.0) - 0);  // 40 < 62, unclipped
   const TileRaster pit = Family("slope_pit", 0.5);
   CHECK(*std::min_element(pit.units.begin(), pit.units.end()) == -62);
-  // d = 0.1 row of the facts table: H = 32, plateau 12 units.
+  // d = 0.1 row of the table in docs/previous_work.md, section 1.3: H = 32, plateau 12 units.
   CHECK(Family("slope_pyramid", 0.1).at(40, 40) == 12);
 }
 

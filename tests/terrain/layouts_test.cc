@@ -61,7 +61,7 @@ TEST_CASE("A curriculum has 1300 x 1300 cells, difficulty row / 10 and spawn ori
   CHECK(HeightAt(map.heightfield, 44.0, 28.0) == Approx(1.26));
   CHECK(t.parameters == "step_height_m=0.14 step_width_m=0.3 platform_size_m=3");
   CHECK(map.tiles[0].difficulty == 0.0);
-  CHECK(map.tiles[99].difficulty == 0.9);  // never reaches 1 (facts 1.2)
+  CHECK(map.tiles[99].difficulty == 0.9);  // never reaches 1 (docs/previous_work.md, section 1.2)
 }
 
 TEST_CASE("Same seed gives identical heights; another seed changes bumps but not stairs",
