@@ -1,49 +1,26 @@
 #include "cli/train_expert_command.h"
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
-#include "cli/config_options.h"
+#include "cli/training_command.h"
 #include "cli/training_freshness.h"
 #include "policy/policy_file.h"
 #include "policy/train_expert_continuation.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
-namespace {
-
-std::atomic<bool> g_stop_requested{false};
-extern "C" void RequestTrainExpertStop(int) { g_stop_requested.store(true); }
-
-}  // namespace
 
 void AddTrainExpertCommand(CLI::App& app) {
-  struct Options {
-    ConfigOptions config;
-    std::filesystem::path out;
-    bool resume = false;
-    int threads = 2;
-    bool quiet = false;
-    bool force = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<TrainingCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "train-expert",
       "Train a locomotion policy with PPO (a terrain expert or the generalist baseline)");
-  AddConfigOptions(*command, options->config);
-  command->add_option("--out", options->out, "Policy file (default: artifacts/policies/NAME.h5)");
-  command->add_flag(
-      "--resume", options->resume,
-      "Continue training from --out (same config, but for train.* and schedules that change "
-      "only iterations after the stored run's last)");
-  command->add_option("--threads", options->threads, "Worker threads (results do not depend on it)")
-      ->check(CLI::Range(1, 256));
-  command->add_flag("--quiet", options->quiet, "No per-iteration progress lines");
-  command->add_flag("--force", options->force,
-                    "Train from scratch even when --out is up to date or resumable");
+  AddTrainingOptions(
+      *command, *options, "Policy file (default: artifacts/policies/NAME.h5)",
+      "Continue training from --out (same config, but for train.* and schedules that "
+      "change only iterations after the stored run's last)");
   command->callback([options] {
     const auto config =
         config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
@@ -53,9 +30,7 @@ void AddTrainExpertCommand(CLI::App& app) {
       return;
     }
     stages::TrainExpertOptions run;
-    run.out = options->out.empty()
-                  ? std::filesystem::path("artifacts/policies") / (config.name + ".h5")
-                  : options->out;
+    run.out = TrainingOutput(*options, config.name);
     run.resume = options->resume;
     if (!options->resume && !options->force) {
       const TrainingStart start = DecideTrainingStart(
@@ -81,9 +56,7 @@ void AddTrainExpertCommand(CLI::App& app) {
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     run.recipe = {options->config.profile, options->config.sets};
-    run.stop = &g_stop_requested;
-    std::signal(SIGINT, RequestTrainExpertStop);
-    std::signal(SIGTERM, RequestTrainExpertStop);
+    run.stop = InstallStopHandlers();
     const auto s = stages::RunTrainExpert(config, yaml, run);
     std::printf(
         "train-expert: %s %s at iteration %lld in %.1f s; reward/step %.4f, terrain level %.2f, "
@@ -91,10 +64,7 @@ void AddTrainExpertCommand(CLI::App& app) {
         config.name.c_str(), s.interrupted ? "interrupted" : "finished",
         static_cast<long long>(s.iterations_done), s.wall_time_s, s.final_mean_reward,
         s.final_terrain_level, s.final_lin_vel_error_mps, run.out.c_str());
-    if (s.interrupted) {
-      std::printf("train-expert: continue with the same command and --resume\n");
-      std::exit(130);
-    }
+    ExitIfInterrupted("train-expert", s.interrupted);
   });
 }
 

@@ -5,9 +5,9 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "core/sha256.h"
+#include "policy/training_header.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
-#include "sim/math_environment.h"
 
 namespace mtac::hrl {
 
@@ -60,13 +60,7 @@ ArtifactHeader TrainHighHeader(const TrainHighConfig& config, const std::string&
   for (const std::string& e : config.experts) h.inputs.emplace_back(e);
   for (const std::string& f : config.episodes.terrain_files)
     if (f != "plane") h.inputs.emplace_back(f);
-  TrainHighConfig identity = config;
-  identity.train = {};
-  h.identity_yaml = config::ToYaml(identity);
-  h.complete = complete;
-  h.progress = iteration;
-  sim::StampMathEnvironment(h);
-  return h;
+  return policy::TrainingHeader(std::move(h), config, complete, iteration);
 }
 
 }  // namespace mtac::hrl

@@ -5,9 +5,9 @@
 #include "core/config.h"
 #include "core/hdf5_file.h"
 #include "env/observations.h"
+#include "policy/training_header.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
-#include "sim/math_environment.h"
 
 namespace mtac::policy {
 
@@ -45,13 +45,7 @@ ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::str
                    {}};
   h.inputs.push_back(config.sim.urdf);
   if (config.env.terrain.file != "plane") h.inputs.push_back(config.env.terrain.file);
-  TrainExpertConfig identity = config;
-  identity.train = {};
-  h.identity_yaml = config::ToYaml(identity);
-  h.complete = complete;
-  h.progress = iteration;
-  sim::StampMathEnvironment(h);
-  return h;
+  return TrainingHeader(std::move(h), config, complete, iteration);
 }
 
 }  // namespace mtac::policy

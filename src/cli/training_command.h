@@ -1,0 +1,40 @@
+#pragma once
+// What the two training commands (train-expert, train-high) share: their options (config,
+// --out, --resume, --threads, --quiet, --force), the default output path, the clean stop on
+// SIGINT / SIGTERM and the exit after an interrupted run.
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/config_options.h"
+
+namespace mtac::cli {
+
+struct TrainingCommandOptions {
+  ConfigOptions config;
+  std::filesystem::path out;
+  bool resume = false;
+  int threads = 2;
+  bool quiet = false;
+  bool force = false;
+};
+
+// Registers the options on `command`; `out_help` and `resume_help` describe --out and --resume.
+void AddTrainingOptions(CLI::App& command, TrainingCommandOptions& options,
+                        const std::string& out_help, const std::string& resume_help);
+
+// --out, or artifacts/policies/NAME.h5 for the config's name.
+std::filesystem::path TrainingOutput(const TrainingCommandOptions& options,
+                                     const std::string& config_name);
+
+// Makes SIGINT and SIGTERM request a stop after the current iteration; the flag the trainer
+// polls.
+const std::atomic<bool>* InstallStopHandlers();
+
+// After a run that a stop request interrupted: says how to continue and exits with 130.
+void ExitIfInterrupted(const std::string& stage, bool interrupted);
+
+}  // namespace mtac::cli
