@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -59,10 +60,8 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
     r.rng = MakeRng(seed_, "env", static_cast<uint64_t>(i));
     r.action.assign(num_dofs_, 0.0f);
     r.last_action.assign(num_dofs_, 0.0f);
-    r.joint_pos_rel.assign(num_dofs_, 0.0);
-    r.joint_vel.assign(num_dofs_, 0.0);
-    r.last_joint_vel.assign(num_dofs_, 0.0);
-    r.torque_Nm.assign(num_dofs_, 0.0);
+    for (auto* joint_values : {&r.joint_pos_rel, &r.joint_vel, &r.last_joint_vel, &r.torque_Nm})
+      joint_values->assign(num_dofs_, 0.0);
     r.foot_contact.assign(model_->num_feet(), 0);
     r.air_time = FeetAirTime(model_->num_feet());
     if (config_.domain_rand.randomize_friction)
@@ -206,9 +205,7 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   const sim::RobotData& d = batch_.data(i);
   const Eigen::Matrix3d R_GB = sim::q_GB(d).normalized().toRotationMatrix();
   ProprioceptiveInputs in;
-  const sim::BaseTwist twist = sim::BaseTwistInBase(d);
-  in.v_GB_B = twist.v_GB_B;
-  in.w_GB_B = twist.w_GB_B;
+  std::tie(in.v_GB_B, in.w_GB_B) = sim::BaseTwistInBase(d).pair();
   in.g_B = R_GB.transpose() * Eigen::Vector3d(0, 0, -1);
   in.command = r.command;
   in.joint_pos_minus_default_rad = r.joint_pos_rel;

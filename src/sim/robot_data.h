@@ -4,6 +4,7 @@
 // Sized once by MakeRobotData; the step loop only writes into it.
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -62,6 +63,7 @@ inline Vec3 v_GB_G(const RobotData& d) { return Vec3(d.u[3], d.u[4], d.u[5]); }
 struct BaseTwist {
   Vec3 v_GB_B;  // m/s
   Vec3 w_GB_B;  // rad/s
+  std::pair<Vec3, Vec3> pair() const { return {v_GB_B, w_GB_B}; }
 };
 inline BaseTwist BaseTwistInBase(const RobotData& d) {
   const Eigen::Matrix3d R_GB = q_GB(d).normalized().toRotationMatrix();
