@@ -5,6 +5,7 @@
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "core/sha256.h"
+#include "policy/policy_file.h"
 #include "policy/training_header.h"
 #include "rl/checkpoint.h"
 #include "rl/ppo.h"
@@ -39,12 +40,11 @@ LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
     paths.emplace_back(expert);
   }
   policy.experts = std::make_shared<const ExpertSet>(LoadExperts(paths));
-  policy.observation_size = static_cast<int>(reader.GetIntAttribute("/", "observation_size"));
-  policy.action_size = static_cast<int>(reader.GetIntAttribute("/", "action_size"));
-  policy.model = std::make_unique<rl::ActorCritic>(
-      rl::MakeActorCriticShape(policy.config.ppo, policy.observation_size, policy.action_size));
-  rl::ReadPolicyParameters(reader, *policy.model);
-  policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
+  policy::PolicyNetwork network = policy::ReadPolicyNetwork(reader, policy.config.ppo);
+  policy.model = std::move(network.model);
+  policy.observation_size = network.observation_size;
+  policy.action_size = network.action_size;
+  policy.iteration = network.iteration;
   return policy;
 }
 

@@ -25,13 +25,23 @@ LoadedPolicy LoadPolicy(const std::filesystem::path& path) {
   const YAML::Node contact = sim ? sim["contact"] : YAML::Node();
   if (!(contact && contact["terrain_surface"]))
     policy.config.sim.contact.terrain_surface = "bilinear";
-  policy.observation_size = static_cast<int>(reader.GetIntAttribute("/", "observation_size"));
-  policy.action_size = static_cast<int>(reader.GetIntAttribute("/", "action_size"));
-  policy.model = std::make_unique<rl::ActorCritic>(
-      rl::MakeActorCriticShape(policy.config.ppo, policy.observation_size, policy.action_size));
-  rl::ReadPolicyParameters(reader, *policy.model);
-  policy.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
+  PolicyNetwork network = ReadPolicyNetwork(reader, policy.config.ppo);
+  policy.model = std::move(network.model);
+  policy.observation_size = network.observation_size;
+  policy.action_size = network.action_size;
+  policy.iteration = network.iteration;
   return policy;
+}
+
+PolicyNetwork ReadPolicyNetwork(const h5::Reader& reader, const rl::PpoConfig& ppo) {
+  PolicyNetwork network;
+  network.observation_size = static_cast<int>(reader.GetIntAttribute("/", "observation_size"));
+  network.action_size = static_cast<int>(reader.GetIntAttribute("/", "action_size"));
+  network.model = std::make_unique<rl::ActorCritic>(
+      rl::MakeActorCriticShape(ppo, network.observation_size, network.action_size));
+  rl::ReadPolicyParameters(reader, *network.model);
+  network.iteration = reader.ReadScalar<int64_t>("/progress/iteration");
+  return network;
 }
 
 ArtifactHeader TrainExpertHeader(const TrainExpertConfig& config, const std::string& config_yaml,

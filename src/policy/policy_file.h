@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "policy/train_expert_config.h"
 #include "rl/actor_critic.h"
@@ -31,6 +32,17 @@ struct LoadedPolicy {
 
 // Reads a policy file; errors name the file (wrong schema, truncated, missing dataset).
 LoadedPolicy LoadPolicy(const std::filesystem::path& path);
+
+// The trained network any policy file holds (low- or high-level): its sizes (root attributes
+// observation_size, action_size), the actor-critic of `ppo`'s shape with the stored parameters,
+// and the iterations done.
+struct PolicyNetwork {
+  std::unique_ptr<rl::ActorCritic> model;
+  int observation_size = 0;
+  int action_size = 0;
+  int64_t iteration = 0;
+};
+PolicyNetwork ReadPolicyNetwork(const h5::Reader& reader, const rl::PpoConfig& ppo);
 
 // The provenance header of the policy file this config trains (inputs: the URDF, then the terrain
 // file). train.* is not part of its identity, so a finished run can be extended by resuming it
