@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace mtac::config {
@@ -95,18 +96,47 @@ void YamlReader::Fail(const std::string& path, const std::string& expected,
               ", got " + detail::DescribeNode(node));
 }
 
+namespace {
+
+// A key given twice in one mapping is an error naming both lines (YAML forbids it; yaml-cpp
+// would keep the first and never check the second).
+void CheckDuplicateKeys(const YAML::Node& node, const std::string& source) {
+  if (node.IsSequence())
+    for (const YAML::Node& item : node) CheckDuplicateKeys(item, source);
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& pair : node) {
+    const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
+    const int line = pair.first.Mark().line + 1;
+    if (const auto [it, inserted] = first_line.emplace(key, line); !inserted)
+      throw Error(source + ": key '" + key + "' at line " + std::to_string(line) +
+                  " repeats the one at line " + std::to_string(it->second));
+    CheckDuplicateKeys(pair.second, source);
+  }
+}
+
+}  // namespace
+
 YAML::Node LoadYamlFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw Error(path.string() + ": not a regular file (" +
+                (std::filesystem::is_directory(status) ? "a directory" : "a special file") +
+                "); expected a YAML file");
   std::ifstream in(path);
   if (!in) throw Error(path.string() + ": cannot open file (" + std::strerror(errno) + ")");
   std::stringstream text;
   text << in.rdbuf();
+  YAML::Node node;
   try {
-    YAML::Node node = YAML::Load(text.str());
-    return node;
+    node = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
     throw Error(path.string() + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                 ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  CheckDuplicateKeys(node, path.string());
+  return node;
 }
 
 YAML::Node ParseSetOverride(const std::string& assignment) {

@@ -29,6 +29,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -169,6 +170,13 @@ class YamlReader {
         Fail(path, "a list of " + std::to_string(value.size()) + " values", node);
       for (size_t i = 0; i < value.size(); ++i)
         ReadValue(node[i], value[i], path + "[" + std::to_string(i) + "]", check);
+      if constexpr (std::is_arithmetic_v<typename T::value_type>)
+        if (check.min_max() && value.size() == 2 && value[0] > value[1]) {
+          std::ostringstream got;
+          got << "[" << value[0] << ", " << value[1] << "]";
+          throw Error(source_ + ": " + path +
+                      ": expected a [min, max] pair with min <= max, got " + got.str());
+        }
     } else {
       static_assert(sizeof(T) == 0, "unsupported config field type");
     }

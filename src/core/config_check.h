@@ -21,6 +21,13 @@ class Check {
   // artifacts stay up to date while it keeps its default. For sections with operator== only
   // (their default is T{}); new scalar keys go into such a section.
   static Check OmittedAtDefault();
+  // The same check on a [min, max] pair, which must also have min <= max (ranges such as
+  // commands.lin_vel_x_mps or domain_rand.friction_range); Check().MinMax() for no other bound.
+  Check MinMax() const {
+    Check c = *this;
+    c.min_max_ = true;
+    return c;
+  }
 
   // The adjective for error messages: "positive", "non-negative", "in [0, 1]", "" for none.
   std::string Describe() const;
@@ -29,6 +36,7 @@ class Check {
   bool Accepts(const std::string& value) const;
   const std::vector<std::string>& allowed() const { return allowed_; }
   bool omitted_at_default() const { return omitted_at_default_; }
+  bool min_max() const { return min_max_; }
 
  private:
   enum class Kind { kNone, kPositive, kNonNegative, kRange, kOneOf };
@@ -37,6 +45,7 @@ class Check {
   double hi_ = 0.0;
   std::vector<std::string> allowed_;
   bool omitted_at_default_ = false;
+  bool min_max_ = false;
 };
 
 }  // namespace mtac::config

@@ -23,10 +23,10 @@ struct CommandConfig {
   double small_command_threshold_mps = 0.2;
   template <class V>
   void Visit(V& v) {
-    v("lin_vel_x_mps", lin_vel_x_mps);
-    v("lin_vel_y_mps", lin_vel_y_mps);
-    v("ang_vel_yaw_rad_per_s", ang_vel_yaw_rad_per_s);
-    v("heading_rad", heading_rad);
+    v("lin_vel_x_mps", lin_vel_x_mps, config::Check().MinMax());
+    v("lin_vel_y_mps", lin_vel_y_mps, config::Check().MinMax());
+    v("ang_vel_yaw_rad_per_s", ang_vel_yaw_rad_per_s, config::Check().MinMax());
+    v("heading_rad", heading_rad, config::Check().MinMax());
     v("heading_command", heading_command);
     v("heading_gain", heading_gain, Check::NonNegative());
     v("resampling_time_s", resampling_time_s, Check::Positive());

@@ -38,7 +38,7 @@ struct InitStateConfig {
   template <class V>
   void Visit(V& v) {
     v("base_height_m", base_height_m);
-    v("joint_pos_scale", joint_pos_scale);
+    v("joint_pos_scale", joint_pos_scale, config::Check().MinMax());
     v("base_velocity_range", base_velocity_range, config::Check::NonNegative());
     v("init_at_random_ep_len", init_at_random_ep_len);
   }
@@ -72,10 +72,10 @@ struct DomainRandConfig {
   template <class V>
   void Visit(V& v) {
     v("randomize_friction", randomize_friction);
-    v("friction_range", friction_range, config::Check::NonNegative());
+    v("friction_range", friction_range, config::Check::NonNegative().MinMax());
     v("num_friction_buckets", num_friction_buckets, config::Check::Positive());
     v("randomize_base_mass", randomize_base_mass);
-    v("added_mass_range_kg", added_mass_range_kg);
+    v("added_mass_range_kg", added_mass_range_kg, config::Check().MinMax());
     v("push_robots", push_robots);
     v("push_interval_s", push_interval_s, config::Check::Positive());
     v("max_push_vel_xy_mps", max_push_vel_xy_mps, config::Check::NonNegative());

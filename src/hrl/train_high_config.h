@@ -36,7 +36,7 @@ struct HighLevelEpisodes {
     v("episode_length_s", episode_length_s, Check::Positive());
     v("command_speeds_mps", command_speeds_mps, Check::Positive());
     v("goal_distance_m", goal_distance_m, Check::Positive());
-    v("tile_difficulty_range", tile_difficulty_range, Check::Range(0.0, 1.0));
+    v("tile_difficulty_range", tile_difficulty_range, Check::Range(0.0, 1.0).MinMax());
     v("terrain_files", terrain_files);
     v("num_envs_per_terrain", num_envs_per_terrain, Check::Positive());
   }

@@ -20,8 +20,6 @@ std::string TrainExpertConfig::Validate() const {
   if (static_cast<int>(sim.default_joint_pos_rad.size()) !=
       static_cast<int>(sim.joint_names.size()))
     return "sim.default_joint_pos_rad: expected one value per entry of sim.joint_names";
-  if (env.init_state.joint_pos_scale[0] > env.init_state.joint_pos_scale[1])
-    return "env.init_state.joint_pos_scale: expected [low, high] with low <= high";
   if (only_positive_rewards_until_iteration > 0 && !env.rewards.only_positive_rewards)
     return "only_positive_rewards_until_iteration: expected 0 when env.rewards."
            "only_positive_rewards is false (there is no clip to end), got " +

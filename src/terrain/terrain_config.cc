@@ -37,8 +37,6 @@ std::string TerrainConfig::Validate() const {
              "ground before the start";
     return "";
   }
-  if (test_map.difficulty_range[0] > test_map.difficulty_range[1])
-    return "test_map.difficulty_range: expected [low, high] with low <= high";
   if (raster.border_size_m < test_map.start_margin_m + 1.0)
     return "raster.border_size_m: expected at least test_map.start_margin_m + 1 m of flat ground "
            "before the start";

@@ -116,7 +116,7 @@ struct TestMapConfig {
     v("num_maps", num_maps, Check::Positive());
     v("num_sections", num_sections, Check::Positive());
     v("families", families);
-    v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0));
+    v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0).MinMax());
     v("start_margin_m", start_margin_m, Check::Positive());
     v("bands", bands, Check::OmittedAtDefault());  // added 2026-12-17
   }

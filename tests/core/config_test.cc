@@ -190,3 +190,31 @@ TEST_CASE("A section omitted at its default leaves the written config as it was 
   CHECK_THROWS_WITH(mtac::config::ToYaml(WronglyOmitted{}),
                     "config: scale: Check::OmittedAtDefault() needs a section with operator==");
 }
+
+TEST_CASE("A key given twice and a config that is not a regular file are errors",
+          "[core][config]") {
+  mtac::testing::TempDir dir("config_duplicates");
+  mtac::config::LoadRequest request;
+  // The duplicate's value is invalid too: without the check it would never be looked at.
+  mtac::testing::WriteText(dir / "twice.yaml", "seed: 3\ngrid:\n  num_rows: 2\n  num_rows: -5\n");
+  request.config_path = dir / "twice.yaml";
+  CHECK_THROWS_WITH(
+      mtac::config::Load<ExampleConfig>(request),
+      Catch::EndsWith("twice.yaml: key 'num_rows' at line 4 repeats the one at line 3"));
+  mtac::testing::WriteText(dir / "top.yaml", "seed: 3\nfraction: 0.2\nseed: 4\n");
+  request.config_path = dir / "top.yaml";
+  CHECK_THROWS_WITH(mtac::config::Load<ExampleConfig>(request),
+                    Catch::Contains("key 'seed' at line 3 repeats the one at line 1"));
+  // The same key in two different mappings is fine.
+  mtac::testing::WriteText(dir / "nested.yaml", "seed: 3\ngrid: {num_rows: 2}\n");
+  request.config_path = dir / "nested.yaml";
+  CHECK(mtac::config::Load<ExampleConfig>(request).grid.num_rows == 2);
+  // A directory (read as an empty file before) and a profile that is one.
+  request.config_path = dir.path();
+  CHECK_THROWS_WITH(mtac::config::Load<ExampleConfig>(request),
+                    Catch::EndsWith("not a regular file (a directory); expected a YAML file"));
+  request.config_path = dir / "nested.yaml";
+  request.profile_path = dir.path();
+  CHECK_THROWS_WITH(mtac::config::Load<ExampleConfig>(request),
+                    Catch::Contains("not a regular file (a directory)"));
+}

@@ -210,7 +210,8 @@ TEST_CASE("Cross-field config errors are reported", "[terrain][config]") {
   CHECK_THROWS_WITH(
       Config(
           "layout: test_map\nraster: {border_size_m: 5}\ntest_map: {difficulty_range: [0.8, 0.2]}"),
-      "test.yaml: test_map.difficulty_range: expected [low, high] with low <= high");
+      "test.yaml: test_map.difficulty_range: expected a [min, max] pair with min <= max, got [0.8, "
+      "0.2]");
   CHECK_THROWS_WITH(Config("layout: eval_rows\nraster: {border_size_m: 1}"),
                     Catch::StartsWith("test.yaml: raster.border_size_m: expected at least"));
 }
