@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/evaluate_command.h"
 #include "cli/play_command.h"
@@ -23,6 +24,11 @@ int main(int argc, char** argv) {
                                         mtac::version_info::kGitCommit +
                                         (mtac::version_info::kGitDirty ? ", dirty)" : ")"));
   app.require_subcommand(1);
+  // Usage errors: one line, like every other error, and exit status 2 (CLI11's own codes are
+  // 100 and up, and its default message adds a second line).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "mtac: error: " + std::string(e.what()) + " (see mtac --help)\n";
+  });
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);
   mtac::cli::AddTrainHighCommand(app);
@@ -36,7 +42,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int status = app.exit(e);  // prints the help, the version or the error
+    return status == 0 ? 0 : 2;
   } catch (const mtac::Error& e) {
     std::fprintf(stderr, "mtac: error: %s\n", e.what());
     return 1;

@@ -103,11 +103,17 @@ TEST_CASE("mtac terrain config errors: one line, exit 1, previous output untouch
   CHECK(mtac::testing::ReadText(out) == "previous artifact");
 }
 
-TEST_CASE("mtac usage errors exit non-zero and --help documents the options", "[cli]") {
+TEST_CASE("mtac usage errors exit with 2 and one line, and --help documents the options", "[cli]") {
   mtac::testing::TempDir dir("cli_usage");
-  CHECK(Run(dir, "").exit_code != 0);
-  CHECK(Run(dir, "no-such-stage").exit_code != 0);
-  CHECK(Run(dir, "terrain --out x.h5").exit_code != 0);  // --config is required
+  for (const char* args :
+       {"", "no-such-stage", "terrain --out x.h5" /* --config is required */,
+        "terrain --config c.yaml --out x.h5 --bogus", "train-expert --config c.yaml --threads 0"}) {
+    INFO(args);
+    const RunResult r = Run(dir, args);
+    CHECK(r.exit_code == 2);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.rfind("mtac: error: ", 0) == 0);
+  }
   const RunResult help = Run(dir, "terrain --help");
   CHECK(help.exit_code == 0);
   for (const char* option :
