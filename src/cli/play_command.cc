@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/validators.h"
 #include "report/training_plots.h"
 #include "stages/play_stage.h"
 
@@ -17,14 +18,18 @@ void AddPlayCommand(CLI::App& app) {
   command->add_option("--policy", o->policy, "Policy file: an expert or a high-level (MTAC) policy")
       ->required();
   command->add_option("--terrain", o->terrain, "Terrain file, or 'plane'");
-  command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)");
+  command->add_option("--command", o->command, "v_x v_y yaw_rate (m/s, m/s, rad/s)")
+      ->check(FiniteNumber());
   auto heading = std::make_shared<double>(0.0);
   CLI::Option* heading_option =
-      command->add_option("--heading", *heading,
-                          "Hold this heading (rad) with the heading controller; the yaw rate of "
-                          "--command is then ignored");
-  command->add_option("--duration", o->duration_s, "Seconds per episode")
-      ->check(CLI::PositiveNumber);
+      command
+          ->add_option("--heading", *heading,
+                       "Hold this heading (rad) with the heading controller; the yaw rate of "
+                       "--command is then ignored")
+          ->check(FiniteNumber());
+  command->add_option("--duration", o->duration_s, "Seconds per episode (at most one hour)")
+      ->check(FiniteNumber())
+      ->check(CLI::Range(1e-3, 3600.0));
   command->add_option("--episodes", o->num_episodes, "Episodes, run in parallel")
       ->check(CLI::Range(1, 4096));
   command->add_option("--seed", o->seed, "Seed of the episodes");

@@ -6,6 +6,7 @@
 #include "bench/controller_bench.h"
 #include "bench/nn_bench.h"
 #include "bench/sim_bench.h"
+#include "cli/validators.h"
 #include "sim/math_environment.h"
 #include "sim/robot_info.h"
 
@@ -49,6 +50,7 @@ void AddBenchCommand(CLI::App& app) {
   sim->add_option("--robots", sim_options->num_robots, "Robots per timing run")
       ->check(CLI::PositiveNumber);
   sim->add_option("--seconds", sim_options->sim_seconds, "Simulated seconds per timing run")
+      ->check(FiniteNumber())
       ->check(CLI::PositiveNumber);
   sim->add_option("--urdf", sim_options->urdf, "Robot description");
   sim->add_flag("--json", sim_options->json, "Print JSON");

@@ -146,3 +146,19 @@ TEST_CASE("the --print-config flag prints the resolved config and runs nothing, 
     }
   }
 }
+
+TEST_CASE("NaN, infinities and absurd durations on the command line are usage errors", "[cli]") {
+  mtac::testing::TempDir dir("cli_numbers");
+  const std::string play = "play --policy p.h5 --out o.h5 ";
+  for (const std::string& args :
+       {play + "--duration nan", play + "--duration inf", play + "--duration 1e9",
+        play + "--command nan 0 0", play + "--command 1 0 -inf", play + "--heading nan",
+        std::string("bench sim --seconds nan")}) {
+    INFO(args);
+    const RunResult r = Run(dir, args);
+    CHECK(r.exit_code == 2);
+    CHECK(Lines(r.err) == 1);
+  }
+  CHECK(Run(dir, play + "--duration nan").err.find("expected a finite number, got 'nan'") !=
+        std::string::npos);
+}
