@@ -1,5 +1,6 @@
 #include "core/config.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -137,6 +138,22 @@ YAML::Node LoadYamlFile(const std::filesystem::path& path) {
   }
   CheckDuplicateKeys(node, path.string());
   return node;
+}
+
+void CheckProfileSections(const YAML::Node& profile, const std::string& source) {
+  if (!profile.IsDefined() || profile.IsNull()) return;
+  if (!profile.IsMap())
+    throw Error(source + ": expected a mapping of stage sections, got " +
+                detail::DescribeNode(profile));
+  for (const auto& pair : profile) {
+    const std::string key = pair.first.Scalar();
+    if (std::find(kProfileSections.begin(), kProfileSections.end(), key) ==
+        kProfileSections.end()) {
+      std::string known;
+      for (const auto& k : kProfileSections) known += (known.empty() ? "" : ", ") + k;
+      throw Error(source + ": " + key + ": unknown section (known sections: " + known + ")");
+    }
+  }
 }
 
 YAML::Node ParseSetOverride(const std::string& assignment) {

@@ -174,8 +174,8 @@ class YamlReader {
         if (check.min_max() && value.size() == 2 && value[0] > value[1]) {
           std::ostringstream got;
           got << "[" << value[0] << ", " << value[1] << "]";
-          throw Error(source_ + ": " + path +
-                      ": expected a [min, max] pair with min <= max, got " + got.str());
+          throw Error(source_ + ": " + path + ": expected a [min, max] pair with min <= max, got " +
+                      got.str());
         }
     } else {
       static_assert(sizeof(T) == 0, "unsupported config field type");
@@ -256,6 +256,13 @@ std::string ToYaml(const T& value) {
   return std::string(out.c_str()) + "\n";
 }
 
+// The sections a profile file may have, one per stage that reads a profile.
+inline const std::vector<std::string> kProfileSections = {"terrain", "train_expert", "train_high",
+                                                          "evaluate"};
+// A profile must be a mapping of those sections only; throws mtac::Error naming `source` and the
+// unknown section (a misspelt section would otherwise be ignored).
+void CheckProfileSections(const YAML::Node& profile, const std::string& source);
+
 // What to load, in layer order.
 struct LoadRequest {
   std::filesystem::path config_path;                  // the experiment file
@@ -269,6 +276,7 @@ T Load(const LoadRequest& request) {
   T value{};
   if (request.profile_path) {
     const YAML::Node profile = LoadYamlFile(*request.profile_path);
+    CheckProfileSections(profile, request.profile_path->string());
     const YAML::Node section = profile[request.profile_section];
     if (section.IsDefined())
       ReadNode(section, request.profile_path->string() + ": " + request.profile_section, value);

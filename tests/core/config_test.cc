@@ -91,7 +91,7 @@ TEST_CASE("Layers apply in order: defaults, profile section, experiment file, --
   mtac::testing::TempDir dir("config_layers");
   mtac::testing::WriteText(
       dir / "profile.yaml",
-      "terrain:\n  grid: {num_rows: 2, tile_length_m: 4}\n  fraction: 0.1\nother: {x: 1}\n");
+      "terrain:\n  grid: {num_rows: 2, tile_length_m: 4}\n  fraction: 0.1\ntrain_high: {x: 1}\n");
   mtac::testing::WriteText(dir / "experiment.yaml", "grid: {num_rows: 5}\nseed: 9\n");
   mtac::config::LoadRequest request;
   request.config_path = dir / "experiment.yaml";
@@ -217,4 +217,19 @@ TEST_CASE("A key given twice and a config that is not a regular file are errors"
   request.profile_path = dir.path();
   CHECK_THROWS_WITH(mtac::config::Load<ExampleConfig>(request),
                     Catch::Contains("not a regular file (a directory)"));
+}
+
+TEST_CASE("An unknown section in a profile is an error naming it", "[core][config]") {
+  mtac::testing::TempDir dir("config_profile_sections");
+  mtac::testing::WriteText(dir / "exp.yaml", "seed: 3\n");
+  mtac::testing::WriteText(dir / "profile.yaml", "terrain: {}\ntrain_exprt: {seed: 4}\n");
+  mtac::config::LoadRequest request;
+  request.config_path = dir / "exp.yaml";
+  request.profile_path = dir / "profile.yaml";
+  request.profile_section = "train_expert";
+  CHECK_THROWS_WITH(mtac::config::Load<ExampleConfig>(request),
+                    Catch::EndsWith("profile.yaml: train_exprt: unknown section (known sections: "
+                                    "terrain, train_expert, train_high, evaluate)"));
+  mtac::testing::WriteText(dir / "profile.yaml", "train_expert: {seed: 4}\nevaluate: {}\n");
+  CHECK(mtac::config::Load<ExampleConfig>(request).seed == 3);  // the experiment file wins
 }
