@@ -205,7 +205,7 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   const sim::RobotData& d = batch_.data(i);
   const Eigen::Matrix3d R_GB = sim::q_GB(d).normalized().toRotationMatrix();
   ProprioceptiveInputs in;
-  std::tie(in.v_GB_B, in.w_GB_B) = sim::BaseTwistInBase(d).pair();
+  std::tie(in.v_GB_B, in.w_GB_B) = sim::BaseTwistInBase(d, R_GB).pair();
   in.g_B = R_GB.transpose() * Eigen::Vector3d(0, 0, -1);
   in.command = r.command;
   in.joint_pos_minus_default_rad = r.joint_pos_rel;
@@ -265,7 +265,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     r.last_joint_vel = r.joint_vel;
     ReadJointState(i);
     const Eigen::Matrix3d R_GB = sim::q_GB(d).normalized().toRotationMatrix();
-    const auto [v_GB_B, w_GB_B] = sim::BaseTwistInBase(d);
+    const auto [v_GB_B, w_GB_B] = sim::BaseTwistInBase(d, R_GB);
     if (!r.fixed_command && r.episode_step % resample_interval_steps_ == 0) ResampleCommand(i);
     if ((config_.commands.heading_command && !r.fixed_command) || r.track_heading) {
       const Eigen::Vector3d forward = R_GB.col(0);

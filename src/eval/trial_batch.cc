@@ -97,7 +97,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
       const bool ended = dones[j] != 0;
       if (!ended) {
         const Eigen::Matrix3d R = sim::q_GB(d).normalized().toRotationMatrix();
-        const auto [v, w] = sim::BaseTwistInBase(d);
+        const auto [v, w] = sim::BaseTwistInBase(d, R);
         const env::Command& cmd = applied[j];  // the command the policy acted on
         sum_vx[j] += std::abs(v.x() - cmd.lin_vel_x_mps);
         sum_vy[j] += std::abs(v.y());

@@ -65,9 +65,12 @@ struct BaseTwist {
   Vec3 w_GB_B;  // rad/s
   std::pair<Vec3, Vec3> pair() const { return {v_GB_B, w_GB_B}; }
 };
-inline BaseTwist BaseTwistInBase(const RobotData& d) {
-  const Eigen::Matrix3d R_GB = q_GB(d).normalized().toRotationMatrix();
+// R_GB: the base orientation's rotation matrix, when the caller has it already.
+inline BaseTwist BaseTwistInBase(const RobotData& d, const Eigen::Matrix3d& R_GB) {
   return {R_GB.transpose() * v_GB_G(d), R_GB.transpose() * w_GB_G(d)};
+}
+inline BaseTwist BaseTwistInBase(const RobotData& d) {
+  return BaseTwistInBase(d, q_GB(d).normalized().toRotationMatrix());
 }
 inline double JointPos(const RobotModel& m, const RobotData& d, int dof) {
   return d.q[RobotModel::kQBase + m.dof_joint[dof]];
