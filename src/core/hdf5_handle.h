@@ -37,8 +37,7 @@ class Handle {
   // Closes now; false when HDF5 reports an error (a file that could not be flushed).
   bool Close() {
     if (id_ < 0) return true;
-    const bool ok = H5Idec_ref(std::exchange(id_, -1)) >= 0;
-    return ok;
+    return H5Idec_ref(std::exchange(id_, -1)) >= 0;
   }
 
  private:
