@@ -8,9 +8,13 @@
 // root attributes `schema` and `schema_version` (see core/provenance.h).
 //
 // Names are HDF5 paths ("/tiles/difficulty"); intermediate groups are created on write. Arrays
-// are stored in C (row-major) order with the given dims (arrays of 4096 or more elements
-// compressed: shuffle + deflate, lossless). Every error is an mtac::Error naming the
-// file and the object.
+// are stored in C (row-major) order with the given dims, strings as fixed-length UTF-8. Every bit
+// written is under a checksum, so that a flipped bit is a read error naming the file and the
+// object: files use the HDF5 1.10 format (checksummed superblock and object headers, hence
+// attributes and compact scalars), and every non-empty array is one chunk with the Fletcher-32
+// filter (arrays of 4096 or more elements also shuffled and deflated, lossless). Readers still read
+// the files of earlier mtac versions (variable-length strings, no checksums). Every error is an
+// mtac::Error naming the file and the object.
 
 #include <hdf5.h>
 
@@ -75,6 +79,8 @@ class Writer {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void WriteFixedStrings(const std::string& name, const char* data, size_t width,
+                         const std::vector<hsize_t>& dims);
   Handle file_;
   std::filesystem::path path_;
   std::filesystem::path temp_path_;

@@ -1,5 +1,8 @@
 #include "core/hdf5_handle.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace mtac::h5 {
 
 void SilenceHdf5() {
@@ -32,6 +35,52 @@ Handle IntermediateGroups() {
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   return lcpl;
+}
+
+Handle ChecksummedFileAccess() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  return fapl;
+}
+
+Handle DatasetCreation(const std::vector<hsize_t>& dims, hsize_t count, bool compress) {
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  if (dims.empty()) {
+    H5Pset_layout(dcpl.get(), H5D_COMPACT);
+  } else if (count > 0) {
+    H5Pset_chunk(dcpl.get(), static_cast<int>(dims.size()), dims.data());
+    if (compress) {
+      H5Pset_shuffle(dcpl.get());
+      H5Pset_deflate(dcpl.get(), 4);
+    }
+    H5Pset_fletcher32(dcpl.get());  // last, so that it checks the stored (compressed) bytes
+  }
+  return dcpl;
+}
+
+namespace {
+
+herr_t FindChecksum(unsigned, const H5E_error2_t* error, void* found) {
+  std::string text = error->desc ? error->desc : "";
+  char minor[128] = "";
+  if (H5Eget_msg(error->min_num, nullptr, minor, sizeof(minor)) > 0) text += minor;
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (text.find("checksum") != std::string::npos) *static_cast<bool*>(found) = true;
+  return 0;
+}
+
+}  // namespace
+
+bool LastFailureWasChecksum() {
+  bool checksum = false;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, FindChecksum, &checksum);
+  H5Eclear2(H5E_DEFAULT);
+  return checksum;
+}
+
+std::string LastFailureHint() {
+  return LastFailureWasChecksum() ? kChecksumHint : "truncated or corrupt?";
 }
 
 }  // namespace mtac::h5

@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -67,5 +68,18 @@ Handle FixedStringType(size_t width);
 Handle Dataspace(const std::vector<hsize_t>& dims);
 // Link-creation properties that create missing parent groups.
 Handle IntermediateGroups();
+// File-access properties for the files mtac writes: the HDF5 1.10 file format at least, whose
+// superblock, object headers (attributes, compact datasets) and chunk indexes carry checksums.
+Handle ChecksummedFileAccess();
+// Dataset-creation properties for `dims` of `count` elements: a scalar is stored compact (inside
+// its checksummed object header); a non-empty array as one chunk with the Fletcher-32 checksum
+// filter, after byte shuffling and deflate when `compress`; an empty array as it is.
+Handle DatasetCreation(const std::vector<hsize_t>& dims, hsize_t count, bool compress);
+// Whether the last HDF5 call failed on a checksum; clears HDF5's error stack.
+bool LastFailureWasChecksum();
+inline constexpr char kChecksumHint[] = "checksum mismatch: the file is corrupted";
+// Why the last HDF5 call failed, for a message: kChecksumHint when a checksum did not match, else
+// "truncated or corrupt?". Clears HDF5's error stack.
+std::string LastFailureHint();
 
 }  // namespace mtac::h5

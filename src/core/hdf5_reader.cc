@@ -26,6 +26,7 @@ std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn r
     const size_t width = H5Tget_size(stored_type);
     std::vector<char> buffer(static_cast<size_t>(n) * width + 1, '\0');
     const Handle mem = FixedStringType(width);
+    H5Tset_cset(mem.get(), H5Tget_cset(stored_type));  // HDF5 converts no character set
     if (read(mem.get(), buffer.data()) < 0) throw Error("string read failed");
     for (hssize_t i = 0; i < n; ++i) {
       const char* s = buffer.data() + i * width;
@@ -44,7 +45,7 @@ Reader::Reader(std::filesystem::path path) : path_(std::move(path)) {
   if (!std::filesystem::exists(path_)) Fail("file not found");
   if (H5Fis_hdf5(path_.c_str()) <= 0) Fail("not an HDF5 file");
   file_ = Handle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file_.valid()) Fail("cannot open HDF5 file (truncated or corrupt?)");
+  if (!file_.valid()) Fail("cannot open HDF5 file (" + LastFailureHint() + ")");
 }
 
 Reader Reader::OpenArtifact(const std::filesystem::path& path, const std::string& schema,
@@ -70,9 +71,13 @@ bool Reader::Has(const std::string& name) const {
   while (true) {
     pos = name.find('/', pos + 1);
     const std::string prefix = name.substr(0, pos);
-    if (!prefix.empty() && prefix != "/" &&
-        H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT) <= 0)
-      return false;
+    if (!prefix.empty() && prefix != "/") {
+      const htri_t exists = H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT);
+      // Negative also when a parent is not a group: only a bad checksum is an error.
+      if (exists < 0 && LastFailureWasChecksum())
+        Fail("cannot look up " + prefix + " (" + kChecksumHint + ")");
+      if (exists <= 0) return false;
+    }
     if (pos == std::string::npos) return true;
   }
 }
@@ -80,7 +85,7 @@ bool Reader::Has(const std::string& name) const {
 Handle Reader::OpenDataset(const std::string& name) const {
   if (!Has(name)) Fail("missing dataset " + name);
   Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT));
-  if (!dset.valid()) Fail("cannot open dataset " + name + " (truncated or corrupt?)");
+  if (!dset.valid()) Fail("cannot open dataset " + name + " (" + LastFailureHint() + ")");
   return dset;
 }
 
@@ -104,7 +109,7 @@ Array<T> Reader::ReadArray(const std::string& name) const {
   const herr_t status = out.data.empty() ? 0
                                          : H5Dread(dset.get(), NativeType<T>(), H5S_ALL, H5S_ALL,
                                                    H5P_DEFAULT, out.data.data());
-  if (status < 0) Fail("cannot read dataset " + name + " (truncated or corrupt?)");
+  if (status < 0) Fail("cannot read dataset " + name + " (" + LastFailureHint() + ")");
   return out;
 }
 
@@ -140,7 +145,7 @@ std::vector<std::string> Reader::ReadStrings(const std::string& name) const {
       return H5Dread(dset.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
     });
   } catch (const Error&) {
-    Fail("cannot read strings from dataset " + name);
+    Fail("cannot read strings from dataset " + name + " (" + LastFailureHint() + ")");
   }
 }
 
@@ -152,13 +157,17 @@ std::string Reader::ReadString(const std::string& name) const {
 
 bool Reader::HasAttribute(const std::string& object, const std::string& name) const {
   if (object != "/" && !Has(object)) return false;
-  return H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+  const htri_t exists = H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT);
+  if (exists < 0 && LastFailureWasChecksum())
+    Fail("cannot look up attribute " + object + "@" + name + " (" + kChecksumHint + ")");
+  return exists > 0;
 }
 
 Handle Reader::OpenAttribute(const std::string& object, const std::string& name) const {
   if (!HasAttribute(object, name)) Fail("missing attribute " + object + "@" + name);
   Handle attr(H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
-  if (!attr.valid()) Fail("cannot open attribute " + object + "@" + name);
+  if (!attr.valid())
+    Fail("cannot open attribute " + object + "@" + name + " (" + LastFailureHint() + ")");
   return attr;
 }
 

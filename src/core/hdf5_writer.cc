@@ -1,5 +1,6 @@
 // h5::Writer (core/hdf5_file.h).
 
+#include <algorithm>
 #include <system_error>
 
 #include "core/atomic_file.h"
@@ -43,14 +44,15 @@ Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
     std::filesystem::copy_file(path_, temp_path_, std::filesystem::copy_options::overwrite_existing,
                                ec);
     if (ec) throw Error(path_.string() + ": cannot copy for update (" + ec.message() + ")");
-    file_ = Handle(H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    file_ = Handle(H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, ChecksummedFileAccess().get()));
     if (!file_.valid()) {
       std::filesystem::remove(temp_path_, ec);
       throw Error(path_.string() + ": cannot open HDF5 file for update");
     }
     return;
   }
-  file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  file_ = Handle(
+      H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, ChecksummedFileAccess().get()));
   if (!file_.valid()) throw Error(temp_path_.string() + ": cannot create HDF5 file");
 }
 
@@ -68,13 +70,7 @@ void Writer::WriteArray(const std::string& name, const T* data, const std::vecto
   const Handle lcpl = IntermediateGroups();
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
-  // Large arrays are stored as one chunk with byte shuffling and deflate (lossless).
-  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
-  if (count >= kCompressMinElements && !dims.empty()) {
-    H5Pset_chunk(dcpl.get(), static_cast<int>(dims.size()), dims.data());
-    H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), 4);
-  }
+  const Handle dcpl = DatasetCreation(dims, count, count >= kCompressMinElements);
   const Handle dset(H5Dcreate2(file_.get(), name.c_str(), NativeType<T>(), space.get(), lcpl.get(),
                                dcpl.get(), H5P_DEFAULT));
   if (!dset.valid()) throw Error(path_.string() + ": cannot create dataset " + name);
@@ -92,31 +88,40 @@ template void Writer::WriteArray(const std::string&, const int8_t*, const std::v
 template void Writer::WriteArray(const std::string&, const uint64_t*, const std::vector<hsize_t>&);
 
 void Writer::WriteStrings(const std::string& name, const std::vector<std::string>& values) {
-  std::vector<const char*> pointers;
-  pointers.reserve(values.size());
-  for (const auto& v : values) pointers.push_back(v.c_str());
-  const Handle type = StringType();
-  const Handle space = Dataspace({static_cast<hsize_t>(values.size())});
-  const Handle lcpl = IntermediateGroups();
-  const Handle dset(H5Dcreate2(file_.get(), name.c_str(), type.get(), space.get(), lcpl.get(),
-                               H5P_DEFAULT, H5P_DEFAULT));
-  const herr_t status = !dset.valid()    ? -1
-                        : values.empty() ? 0
-                                         : H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL,
-                                                    H5P_DEFAULT, pointers.data());
-  if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
+  // Fixed-length strings, so that the characters themselves are in the checksummed chunk (a
+  // variable-length string's characters live in HDF5's global heap, which has no checksum).
+  size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size() + 1);
+  std::vector<char> buffer(values.size() * width, '\0');
+  for (size_t i = 0; i < values.size(); ++i)
+    std::copy(values[i].begin(), values[i].end(),
+              buffer.begin() + static_cast<ptrdiff_t>(i * width));
+  WriteFixedStrings(name, buffer.data(), width, {static_cast<hsize_t>(values.size())});
 }
 
 void Writer::WriteString(const std::string& name, const std::string& value) {
-  const char* pointer = value.c_str();
-  const Handle type = StringType();
-  const Handle space = Dataspace({});
+  WriteFixedStrings(name, value.c_str(), value.size() + 1, {});
+}
+
+void Writer::WriteFixedStrings(const std::string& name, const char* data, size_t width,
+                               const std::vector<hsize_t>& dims) {
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  // A compact dataset must fit its object header (64 KiB); a longer single string is contiguous.
+  constexpr size_t kCompactMaxBytes = 60000;
+  const Handle type = FixedStringType(width);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  const Handle space = Dataspace(dims);
   const Handle lcpl = IntermediateGroups();
+  const Handle dcpl = dims.empty() && width > kCompactMaxBytes
+                          ? Handle(H5Pcreate(H5P_DATASET_CREATE))
+                          : DatasetCreation(dims, count, count * width >= kCompressMinElements);
   const Handle dset(H5Dcreate2(file_.get(), name.c_str(), type.get(), space.get(), lcpl.get(),
-                               H5P_DEFAULT, H5P_DEFAULT));
-  const herr_t status =
-      !dset.valid() ? -1
-                    : H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer);
+                               dcpl.get(), H5P_DEFAULT));
+  const herr_t status = !dset.valid() ? -1
+                        : count == 0
+                            ? 0
+                            : H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   if (status < 0) throw Error(path_.string() + ": cannot write dataset " + name);
 }
 

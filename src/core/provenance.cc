@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include "core/error.h"
 #include "core/sha256.h"
 #include "core/version.h"
 
@@ -108,7 +109,39 @@ Provenance ReadProvenance(const h5::Reader& reader) {
   p.created_utc = reader.GetStringAttribute("/", "created_utc");
   p.input_paths = reader.GetStringsAttribute("/", "input_paths");
   p.input_sha256 = reader.GetStringsAttribute("/", "input_sha256");
+  if (reader.HasAttribute("/", "input_fingerprints"))
+    p.input_fingerprints = reader.GetStringsAttribute("/", "input_fingerprints");
   return p;
+}
+
+void RequireComplete(const h5::Reader& reader, const std::string& remedy) {
+  if (!reader.HasAttribute("/", "complete") || reader.GetIntAttribute("/", "complete") == 1) return;
+  const std::string at =
+      reader.Has("/progress/iteration")
+          ? " at iteration " + std::to_string(reader.ReadScalar<int64_t>("/progress/iteration"))
+          : "";
+  throw Error(reader.path().string() + ": an unfinished run (complete = 0" + at + "); " + remedy);
+}
+
+void CheckRecordedInput(const h5::Reader& reader, const std::filesystem::path& input,
+                        const std::string& remedy) {
+  CheckRecordedInput(ReadProvenance(reader), reader.path(), input, remedy);
+}
+
+void CheckRecordedInput(const Provenance& provenance, const std::filesystem::path& artifact,
+                        const std::filesystem::path& input, const std::string& remedy) {
+  const bool by_fingerprint = !provenance.input_fingerprints.empty();
+  const std::vector<std::string>& recorded =
+      by_fingerprint ? provenance.input_fingerprints : provenance.input_sha256;
+  for (size_t k = 0; k < provenance.input_paths.size() && k < recorded.size(); ++k) {
+    if (provenance.input_paths[k] != input.string()) continue;
+    const std::string now = by_fingerprint ? InputFingerprint(input) : Sha256File(input);
+    if (now != recorded[k])
+      throw Error(artifact.string() + ": its input " + input.string() +
+                  " has changed since it was written (" +
+                  (by_fingerprint ? "fingerprint " : "SHA-256 ") + recorded[k].substr(0, 12) +
+                  " then, " + now.substr(0, 12) + " now); " + remedy);
+  }
 }
 
 }  // namespace mtac

@@ -69,6 +69,7 @@ struct Provenance {
   std::string created_utc;
   std::vector<std::string> input_paths;
   std::vector<std::string> input_sha256;
+  std::vector<std::string> input_fingerprints;  // empty in artifacts from before fingerprints
 };
 
 // The identity fingerprint of an artifact with this header (its inputs must exist): what a stage
@@ -85,6 +86,19 @@ std::string InputFingerprint(const std::filesystem::path& path);
 // Writes the root attributes, hashing each input file now.
 void WriteProvenance(h5::Writer& writer, const ArtifactHeader& header);
 Provenance ReadProvenance(const h5::Reader& reader);
+
+// Refuses an artifact of an unfinished run (root attribute complete = 0): an Error naming the
+// file and its iteration, ending with `remedy` (what to run instead).
+void RequireComplete(const h5::Reader& reader, const std::string& remedy);
+// When `reader`'s artifact recorded `input` among its inputs, checks that the file there now is
+// the one it was made from: the same fingerprint (InputFingerprint), or for an artifact written
+// before fingerprints were recorded, the same SHA-256. A mismatch is an Error naming both files,
+// ending with `remedy`; an input not recorded is not checked.
+void CheckRecordedInput(const h5::Reader& reader, const std::filesystem::path& input,
+                        const std::string& remedy);
+// The same for the provenance read from the artifact at `artifact`.
+void CheckRecordedInput(const Provenance& provenance, const std::filesystem::path& artifact,
+                        const std::filesystem::path& input, const std::string& remedy);
 
 // The current UTC time as "YYYY-MM-DDTHH:MM:SSZ".
 std::string UtcNowIso8601();

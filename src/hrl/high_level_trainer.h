@@ -52,6 +52,8 @@ class HighLevelTrainer {
   int64_t iteration() const { return iteration_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
   const ExpertSet& experts() const { return *experts_; }
+  // The high-level networks being trained.
+  const rl::ActorCritic& model() const { return ppo_->model(); }
   int high_observation_size() const { return groups_[0].controller->high_observation_size(); }
   int high_action_size() const { return groups_[0].controller->high_action_size(); }
 

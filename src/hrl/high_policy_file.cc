@@ -4,7 +4,6 @@
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
-#include "core/sha256.h"
 #include "policy/policy_file.h"
 #include "policy/training_header.h"
 #include "rl/checkpoint.h"
@@ -19,24 +18,14 @@ LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
   policy.path = path;
   policy.config = config::LoadFromText<TrainHighConfig>(
       reader.GetStringAttribute("/", "config_yaml"), path.string() + ": config_yaml");
-  const Provenance provenance = ReadProvenance(reader);
+  RequireComplete(reader, "finish it first (the same train-high command resumes it)");
   std::vector<std::filesystem::path> paths;
   for (const std::string& expert : policy.config.experts) {
     if (!std::filesystem::exists(expert))
       throw Error(path.string() + ": expert policy file " + expert + " not found");
     // The expert must be the one trained with: the same published fingerprint (config, inputs,
     // iterations), whatever its time stamps.
-    const std::vector<std::string> recorded =
-        reader.HasAttribute("/", "input_fingerprints")
-            ? reader.GetStringsAttribute("/", "input_fingerprints")
-            : provenance.input_sha256;
-    const bool by_fingerprint = reader.HasAttribute("/", "input_fingerprints");
-    for (size_t k = 0; k < provenance.input_paths.size() && k < recorded.size(); ++k)
-      if (provenance.input_paths[k] == expert &&
-          (by_fingerprint ? InputFingerprint(expert) : Sha256File(expert)) != recorded[k])
-        throw Error(path.string() + ": expert policy file " + expert +
-                    " has changed since the high-level policy was trained (fingerprint differs); "
-                    "retrain it with train-high");
+    CheckRecordedInput(reader, expert, "retrain the high-level policy with train-high");
     paths.emplace_back(expert);
   }
   policy.experts = std::make_shared<const ExpertSet>(LoadExperts(paths));

@@ -13,6 +13,7 @@ namespace mtac::policy {
 
 LoadedPolicy LoadPolicy(const std::filesystem::path& path) {
   const h5::Reader reader = h5::Reader::OpenArtifact(path, kPolicySchema, kPolicySchemaVersion);
+  RequireComplete(reader, "finish it first (the same train-expert command resumes it)");
   LoadedPolicy policy;
   policy.path = path;
   const std::string config_yaml = reader.GetStringAttribute("/", "config_yaml");

@@ -77,6 +77,8 @@ ReportInputs ReadReportInputs(const Evaluation& e, const std::filesystem::path& 
       inputs.notes.push_back("`" + path + "`: file missing, no training curves");
       continue;
     }
+    // A policy retrained since the evaluation would pair its new curves with the old trials.
+    CheckRecordedInput(e.provenance, e.path, path, "re-run evaluate before the report");
     try {
       const h5::Reader r(path);
       const std::string schema =

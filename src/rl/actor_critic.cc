@@ -1,6 +1,7 @@
 #include "rl/actor_critic.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mtac::rl {
 
@@ -49,6 +50,19 @@ double ActorCritic::mean_action_std() const {
   double sum = 0.0;
   for (int j = 0; j < shape_.action_size; ++j) sum += action_std()[j];
   return sum / shape_.action_size;
+}
+
+std::string NonFiniteParameter(const ActorCritic& model) {
+  for (const ParameterTensor& tensor : model.tensors()) {
+    size_t count = 1;
+    for (uint64_t d : tensor.dims) count *= d;
+    for (size_t k = 0; k < count; ++k) {
+      const float value = model.params()[tensor.offset + k];
+      if (!std::isfinite(value))
+        return tensor.name + "[" + std::to_string(k) + "] = " + std::to_string(value);
+    }
+  }
+  return "";
 }
 
 }  // namespace mtac::rl

@@ -64,4 +64,8 @@ class ActorCritic {
   std::vector<ParameterTensor> tensors_;
 };
 
+// The first parameter of `model` that is NaN or infinite, as "NAME[k] = VALUE"; empty when all
+// are finite.
+std::string NonFiniteParameter(const ActorCritic& model);
+
 }  // namespace mtac::rl

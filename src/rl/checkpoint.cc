@@ -1,6 +1,7 @@
 #include "rl/checkpoint.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.h"
@@ -56,6 +57,11 @@ void ReadTensors(const h5::Reader& reader, const std::string& prefix, const Acto
                  float* flat) {
   for (const ParameterTensor& tensor : model.tensors()) {
     const h5::Array<float> array = ReadChecked<float>(reader, prefix + tensor.name, tensor.dims);
+    for (size_t k = 0; k < array.size(); ++k)
+      if (!std::isfinite(array.data[k]))
+        throw Error(reader.path().string() + ": " + prefix + tensor.name + "[" + std::to_string(k) +
+                    "] is " + std::to_string(array.data[k]) +
+                    ": the network is unusable (a diverged run or a damaged file)");
     std::copy(array.data.begin(), array.data.end(), flat + tensor.offset);
   }
 }

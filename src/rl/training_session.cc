@@ -60,8 +60,13 @@ TrainingOutcome TrainingSession::Run(const TrainingSteps& steps) {
   const auto session_start = std::chrono::steady_clock::now();
   while (steps.iteration() < options_.max_iterations) {
     std::vector<double> row = steps.run_iteration();
-    log_.Append(row);
     const int64_t done = steps.iteration();
+    if (steps.model)
+      if (const std::string bad = NonFiniteParameter(*steps.model); !bad.empty())
+        throw Error(options_.out.string() + ": training diverged at iteration " +
+                    std::to_string(done) + " (" + bad +
+                    "); the file keeps its last checkpoint, from before");
+    log_.Append(row);
     const bool last = done >= options_.max_iterations;
     const bool stop = options_.stop && options_.stop->load();
     if (!options_.quiet) {

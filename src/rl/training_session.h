@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/hdf5_file.h"
+#include "rl/actor_critic.h"
 #include "rl/training_log.h"
 
 namespace mtac::rl {
@@ -42,6 +43,9 @@ struct TrainingSteps {
   // Writes the checkpoint's content but the log (provenance with `complete`, attributes, learner
   // and environment state); the session adds /log, commits and writes the CSV.
   std::function<void(h5::Writer& writer, bool complete)> save;
+  // The networks being trained: checked after every iteration, and a parameter that became NaN
+  // or infinite stops the run with an Error before anything is saved (the last checkpoint stays).
+  const ActorCritic* model = nullptr;
 };
 
 struct TrainingOutcome {

@@ -52,13 +52,6 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
   for (const std::string& f : policy_files) {
     if (!std::filesystem::exists(f))
       throw Error("evaluate: policy file " + f + " does not exist (policies.file)");
-    {
-      const h5::Reader reader(f);
-      if (reader.HasAttribute("/", "complete") && reader.GetIntAttribute("/", "complete") != 1)
-        throw Error("evaluate: policy file " + f +
-                    " is an unfinished training run; finish it (the same train command resumes "
-                    "it) before evaluating");
-    }
     hrl::LoadPolicyDriver(f, 1);
   }
   std::vector<std::string> family_names;

@@ -69,6 +69,7 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
   const auto column = [&](const std::string& name) { return session.column(name); };
   rl::TrainingSteps steps;
   steps.iteration = [&] { return runner.iteration(); };
+  steps.model = &runner.ppo().model();
   env::EnvStatistics last_statistics;
   rl::IterationStats last_iteration;
   steps.run_iteration = [&] {

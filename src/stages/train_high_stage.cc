@@ -56,6 +56,7 @@ TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::str
 
   rl::TrainingSteps steps;
   steps.iteration = [&] { return trainer.iteration(); };
+  steps.model = &trainer.model();
   steps.run_iteration = [&] {
     return trainer.RunIteration([&] { return session.wall_time_s(); }, options.on_rollout);
   };

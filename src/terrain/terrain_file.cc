@@ -110,6 +110,7 @@ void WriteTerrainFile(const std::filesystem::path& path, const TerrainMap& map,
 
 TerrainMap ReadTerrainFile(const std::filesystem::path& path) {
   const h5::Reader r = h5::Reader::OpenArtifact(path, kTerrainSchema, kTerrainSchemaVersion);
+  RequireComplete(r, "re-run the terrain stage");
   const auto fail = [&](const std::string& what) { throw Error(path.string() + ": " + what); };
   TerrainMap map;
   map.layout = r.GetStringAttribute("/", "layout");
