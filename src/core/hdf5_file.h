@@ -67,8 +67,9 @@ class Writer {
   }
   void SetAttribute(const std::string& object, const std::string& name, double value);
   void SetAttribute(const std::string& object, const std::string& name, int64_t value);
+  // `scalar`: a scalar attribute (one string) rather than an array of them.
   void SetAttribute(const std::string& object, const std::string& name,
-                    const std::vector<std::string>& values);
+                    const std::vector<std::string>& values, bool scalar = false);
   void SetAttribute(const std::string& object, const std::string& name,
                     const std::vector<double>& values);
 

@@ -27,6 +27,17 @@ void PutAttribute(hid_t file, const std::filesystem::path& path, const std::stri
   if (status < 0) throw Error(path.string() + ": cannot write attribute " + object + "@" + name);
 }
 
+// `values` as fixed-length strings of `width` bytes each (the longest plus its terminating NUL).
+std::vector<char> PackStrings(const std::vector<std::string>& values, size_t& width) {
+  width = 1;
+  for (const auto& v : values) width = std::max(width, v.size() + 1);
+  std::vector<char> buffer(values.size() * width, '\0');
+  for (size_t i = 0; i < values.size(); ++i)
+    std::copy(values[i].begin(), values[i].end(),
+              buffer.begin() + static_cast<ptrdiff_t>(i * width));
+  return buffer;
+}
+
 }  // namespace
 
 Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
@@ -90,12 +101,8 @@ template void Writer::WriteArray(const std::string&, const uint64_t*, const std:
 void Writer::WriteStrings(const std::string& name, const std::vector<std::string>& values) {
   // Fixed-length strings, so that the characters themselves are in the checksummed chunk (a
   // variable-length string's characters live in HDF5's global heap, which has no checksum).
-  size_t width = 1;
-  for (const auto& v : values) width = std::max(width, v.size() + 1);
-  std::vector<char> buffer(values.size() * width, '\0');
-  for (size_t i = 0; i < values.size(); ++i)
-    std::copy(values[i].begin(), values[i].end(),
-              buffer.begin() + static_cast<ptrdiff_t>(i * width));
+  size_t width = 0;
+  const std::vector<char> buffer = PackStrings(values, width);
   WriteFixedStrings(name, buffer.data(), width, {static_cast<hsize_t>(values.size())});
 }
 
@@ -127,10 +134,7 @@ void Writer::WriteFixedStrings(const std::string& name, const char* data, size_t
 
 void Writer::SetAttribute(const std::string& object, const std::string& name,
                           const std::string& value) {
-  const char* pointer = value.c_str();
-  const Handle type = StringType();
-  const Handle space = Dataspace({});
-  PutAttribute(file_.get(), path_, object, name, type.get(), space.get(), &pointer);
+  SetAttribute(object, name, std::vector<std::string>{value}, true);
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name, double value) {
@@ -144,12 +148,16 @@ void Writer::SetAttribute(const std::string& object, const std::string& name, in
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name,
-                          const std::vector<std::string>& values) {
-  std::vector<const char*> pointers;
-  for (const auto& v : values) pointers.push_back(v.c_str());
-  const Handle type = StringType();
-  const Handle space = Dataspace({static_cast<hsize_t>(values.size())});
-  PutAttribute(file_.get(), path_, object, name, type.get(), space.get(), pointers.data());
+                          const std::vector<std::string>& values, bool scalar) {
+  // Fixed-length, so that the characters are in the checksummed object header (or dense attribute
+  // heap), not in the unchecked global heap of variable-length strings.
+  size_t width = 0;
+  const std::vector<char> buffer = PackStrings(values, width);
+  const Handle type = FixedStringType(width);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  const Handle space = Dataspace(
+      scalar ? std::vector<hsize_t>{} : std::vector<hsize_t>{static_cast<hsize_t>(values.size())});
+  PutAttribute(file_.get(), path_, object, name, type.get(), space.get(), buffer.data());
 }
 
 void Writer::SetAttribute(const std::string& object, const std::string& name,

@@ -33,8 +33,8 @@ FreshnessCheck CheckFreshness(const std::filesystem::path& out, const ArtifactHe
     complete = reader.HasAttribute("/", "complete") && reader.GetIntAttribute("/", "complete") == 1;
     if (reader.HasAttribute("/", "math_environment"))
       recorded_math = reader.GetStringAttribute("/", "math_environment");
-  } catch (const Error&) {
-    return {Freshness::kMissing, "the existing file is not a readable artifact"};
+  } catch (const Error& e) {
+    return {Freshness::kUnreadable, e.what()};
   }
   std::string current;
   try {

@@ -11,7 +11,8 @@
 namespace mtac {
 
 enum class Freshness {
-  kMissing,     // no output yet (or not a readable artifact)
+  kMissing,     // no output yet
+  kUnreadable,  // a file is there, but not a readable artifact (truncated, corrupt, foreign)
   kStale,       // written from another config, input or stage version
   kIncomplete,  // same fingerprint, but an unfinished run (resumable)
   kUpToDate,

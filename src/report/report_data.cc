@@ -75,6 +75,7 @@ std::vector<T> ReadSamples(const h5::Reader& reader, const std::string& name, si
 Evaluation ReadEvaluation(const std::filesystem::path& path) {
   const h5::Reader reader =
       h5::Reader::OpenArtifact(path, kReportInputSchema, kReportInputSchemaVersion);
+  RequireComplete(reader, "re-run evaluate");
   const std::string file = path.string();
   Evaluation e;
   e.path = path;

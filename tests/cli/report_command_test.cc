@@ -1,27 +1,19 @@
 // The `mtac report` command: for bad input a one-line error naming the file or key, exit status
 // 1 and no report folder.
 
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <string>
 
+#include "cli/cli_run.h"
 #include "test_util.h"
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string err;
-};
+using mtac::testing::RunResult;
 
 RunResult RunReport(const mtac::testing::TempDir& dir, const std::string& args) {
-  const std::string command = std::string(MTAC_BINARY) + " report " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, mtac::testing::ReadText(dir / "stderr")};
+  return mtac::testing::RunMtac(dir, "report " + args);
 }
 
 }  // namespace

@@ -1,42 +1,24 @@
 // The `mtac terrain` command end to end: output written, and for bad input a one-line error, a
 // non-zero exit status and an existing output left untouched.
 
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cli/cli_run.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
 #include "test_util.h"
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using mtac::testing::Lines;
+using mtac::testing::RunResult;
 
 RunResult Run(const mtac::testing::TempDir& dir, const std::string& args) {
-  const std::string command = std::string(MTAC_BINARY) + " " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = mtac::testing::ReadText(dir / "stdout");
-  r.err = mtac::testing::ReadText(dir / "stderr");
-  return r;
-}
-
-size_t Lines(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
+  return mtac::testing::RunMtac(dir, args);
 }
 
 const char* kSmall =

@@ -67,7 +67,7 @@ TEST_CASE("an input is identified by its fingerprint, not by its bytes or time s
   CHECK(ArtifactFingerprint(downstream) != a);
 }
 
-TEST_CASE("the up-to-date check: missing, stale, incomplete, up to date") {
+TEST_CASE("the up-to-date check: missing, stale, incomplete, up to date, unreadable") {
   testing::TempDir dir("fingerprint_fresh");
   const auto out = dir / "out.h5";
   CHECK(CheckFreshness(out, Header()).freshness == Freshness::kMissing);
@@ -84,7 +84,9 @@ TEST_CASE("the up-to-date check: missing, stale, incomplete, up to date") {
   with_missing_input.inputs = {dir / "missing.h5"};
   CHECK(CheckFreshness(out, with_missing_input).freshness == Freshness::kStale);
   testing::WriteText(out, "not hdf5");
-  CHECK(CheckFreshness(out, Header()).freshness == Freshness::kMissing);
+  const FreshnessCheck unreadable = CheckFreshness(out, Header());
+  CHECK(unreadable.freshness == Freshness::kUnreadable);
+  CHECK(unreadable.reason == out.string() + ": not an HDF5 file");
 }
 
 TEST_CASE("Writer in update mode changes a copy and renames it back on Commit") {
