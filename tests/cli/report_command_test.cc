@@ -13,7 +13,7 @@ namespace {
 using mtac::testing::RunResult;
 
 RunResult RunReport(const mtac::testing::TempDir& dir, const std::string& args) {
-  return mtac::testing::RunMtac(dir, "report " + args);
+  return mtac::testing::RunMtac(std::filesystem::current_path(), "report " + args, dir.path());
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ using mtac::testing::Lines;
 using mtac::testing::RunResult;
 
 RunResult Run(const mtac::testing::TempDir& dir, const std::string& args) {
-  return mtac::testing::RunMtac(dir, args);
+  return mtac::testing::RunMtac(std::filesystem::current_path(), args, dir.path());
 }
 
 const char* kSmall =
