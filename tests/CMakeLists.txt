@@ -37,3 +37,11 @@ if(TARGET sim_tests)
   set_tests_properties(math/libraries_pinned_against_openblas PROPERTIES SKIP_RETURN_CODE 77
                        TIMEOUT 300)
 endif()
+
+# A full disk fails every writing stage cleanly (tests/scripts/full_disk_test.sh).
+if(TARGET mtac)
+  add_test(NAME cli/full_disk_fails_cleanly
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/full_disk_test.sh $<TARGET_FILE:mtac>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli/full_disk_fails_cleanly PROPERTIES TIMEOUT 300)
+endif()

@@ -15,9 +15,11 @@
 #include "cli/train_expert_command.h"
 #include "cli/train_high_command.h"
 #include "core/error.h"
+#include "core/hdf5_file.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
+  mtac::h5::PrepareHdf5();
   CLI::App app{
       "mtac: hierarchical multi-gait terrain-adaptive quadruped control, reproduced on CPU"};
   app.set_version_flag("--version", std::string("mtac ") + mtac::version_info::kMtacVersion + " (" +

@@ -5,7 +5,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 
 #include "core/error.h"
 
@@ -54,16 +53,31 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& text)
       throw Error(path.string() + ": cannot create folder " + path.parent_path().string() + " (" +
                   ec.message() + ")");
   }
+  // A stale PATH.tmp of a killed run is simply overwritten (O_TRUNC): nothing else writes there
+  // while this process holds PATH's lock (core/output_lock.h).
   const std::filesystem::path temp = TemporaryPathFor(path);
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw Error(path.string() + ": cannot write file");
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw Error(path.string() + ": cannot create " + temp.string() + " (" + std::strerror(errno) +
+                ")");
+  const char* data = text.data();
+  size_t left = text.size();
+  int error = 0;
+  while (left > 0 && error == 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno != EINTR) error = errno;
+    if (n > 0) {
+      data += n;
+      left -= static_cast<size_t>(n);
     }
+  }
+  if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw Error(path.string() + ": cannot write " + temp.string() + " (" + std::strerror(error) +
+                "); the previous file, if any, is unchanged");
   }
   CommitTemporary(temp, path);
 }

@@ -27,6 +27,11 @@
 
 namespace mtac::h5 {
 
+// Called first in main, before any other HDF5 call: HDF5 then registers no exit-time clean-up
+// (which crashes after a failed flush, e.g. on a full disk, where the files were already closed
+// or abandoned by mtac's own error handling) and prints no error stack of its own.
+void PrepareHdf5();
+
 // An array read back: data in C order and its dims.
 template <class T>
 struct Array {

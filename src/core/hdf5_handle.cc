@@ -5,6 +5,11 @@
 
 namespace mtac::h5 {
 
+void PrepareHdf5() {
+  H5dont_atexit();
+  SilenceHdf5();
+}
+
 void SilenceHdf5() {
   static const bool silenced = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -70,7 +75,27 @@ herr_t FindChecksum(unsigned, const H5E_error2_t* error, void* found) {
   return 0;
 }
 
+// HDF5's file drivers describe a failed system call as "... errno = 28, error message = 'No space
+// left on device' ...".
+herr_t FindSystemError(unsigned, const H5E_error2_t* error, void* found) {
+  const std::string desc = error->desc ? error->desc : "";
+  const std::string key = "error message = '";
+  const size_t at = desc.find(key);
+  auto& text = *static_cast<std::string*>(found);
+  if (at != std::string::npos && text.empty()) {
+    const size_t end = desc.find('\'', at + key.size());
+    text = desc.substr(at + key.size(), end == std::string::npos ? end : end - at - key.size());
+  }
+  return 0;
+}
+
 }  // namespace
+
+std::string LastSystemError() {
+  std::string text;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, FindSystemError, &text);
+  return text;
+}
 
 bool LastFailureWasChecksum() {
   bool checksum = false;

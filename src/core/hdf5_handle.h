@@ -75,6 +75,9 @@ Handle ChecksummedFileAccess();
 // its checksummed object header); a non-empty array as one chunk with the Fletcher-32 checksum
 // filter, after byte shuffling and deflate when `compress`; an empty array as it is.
 Handle DatasetCreation(const std::vector<hsize_t>& dims, hsize_t count, bool compress);
+// The operating system's reason for the last failed HDF5 call, e.g. "No space left on device"
+// (from HDF5's error stack, without clearing it); empty when it recorded none.
+std::string LastSystemError();
 // Whether the last HDF5 call failed on a checksum; clears HDF5's error stack.
 bool LastFailureWasChecksum();
 inline constexpr char kChecksumHint[] = "checksum mismatch: the file is corrupted";

@@ -9,7 +9,8 @@ namespace mtac::h5 {
 namespace {
 
 // Reads strings from a dataset or attribute of a string type (variable or fixed length); `read`
-// reads into a buffer of the given memory type. Throws mtac::Error when the read fails.
+// reads into a buffer of the given memory type. Throws mtac::Error with LastFailureHint() when the
+// read fails (taken at once: closing the memory type would clear HDF5's error stack).
 template <class ReadFn>
 std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn read) {
   const hssize_t n = H5Sget_simple_extent_npoints(space);
@@ -19,7 +20,7 @@ std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn r
   if (H5Tis_variable_str(stored_type) > 0) {
     std::vector<char*> buffer(static_cast<size_t>(n), nullptr);
     const Handle mem = StringType();
-    if (read(mem.get(), buffer.data()) < 0) throw Error("string read failed");
+    if (read(mem.get(), buffer.data()) < 0) throw Error(LastFailureHint());
     for (char* s : buffer) out.emplace_back(s ? s : "");
     H5Dvlen_reclaim(mem.get(), space, H5P_DEFAULT, buffer.data());
   } else {
@@ -27,7 +28,7 @@ std::vector<std::string> ReadStringData(hid_t stored_type, hid_t space, ReadFn r
     std::vector<char> buffer(static_cast<size_t>(n) * width + 1, '\0');
     const Handle mem = FixedStringType(width);
     H5Tset_cset(mem.get(), H5Tget_cset(stored_type));  // HDF5 converts no character set
-    if (read(mem.get(), buffer.data()) < 0) throw Error("string read failed");
+    if (read(mem.get(), buffer.data()) < 0) throw Error(LastFailureHint());
     for (hssize_t i = 0; i < n; ++i) {
       const char* s = buffer.data() + i * width;
       size_t len = 0;
@@ -144,8 +145,8 @@ std::vector<std::string> Reader::ReadStrings(const std::string& name) const {
     return ReadStringData(type.get(), space.get(), [&](hid_t mem, void* buffer) {
       return H5Dread(dset.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
     });
-  } catch (const Error&) {
-    Fail("cannot read strings from dataset " + name + " (" + LastFailureHint() + ")");
+  } catch (const Error& e) {
+    Fail("cannot read strings from dataset " + name + " (" + e.what() + ")");
   }
 }
 

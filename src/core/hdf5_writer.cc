@@ -55,16 +55,25 @@ Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
     std::filesystem::copy_file(path_, temp_path_, std::filesystem::copy_options::overwrite_existing,
                                ec);
     if (ec) throw Error(path_.string() + ": cannot copy for update (" + ec.message() + ")");
-    file_ = Handle(H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, ChecksummedFileAccess().get()));
+    const Handle fapl = ChecksummedFileAccess();
+    file_ = Handle(H5Fopen(temp_path_.c_str(), H5F_ACC_RDWR, fapl.get()));
     if (!file_.valid()) {
       std::filesystem::remove(temp_path_, ec);
       throw Error(path_.string() + ": cannot open HDF5 file for update");
     }
     return;
   }
-  file_ = Handle(
-      H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, ChecksummedFileAccess().get()));
-  if (!file_.valid()) throw Error(temp_path_.string() + ": cannot create HDF5 file");
+  // (The properties are held here: closing them before the error is read would clear it.)
+  const Handle fapl = ChecksummedFileAccess();
+  file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
+  if (!file_.valid()) {
+    const std::string reason = LastSystemError();
+    H5Eclear2(H5E_DEFAULT);
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+    throw Error(path_.string() + ": cannot create " + temp_path_.string() + " (" +
+                (reason.empty() ? "HDF5 could not create it" : reason) + ")");
+  }
 }
 
 Writer::~Writer() {
@@ -174,7 +183,15 @@ void Writer::CreateGroup(const std::string& name) {
 
 void Writer::Commit() {
   if (committed_) return;
-  if (H5Fclose(file_.release()) < 0) throw Error(temp_path_.string() + ": cannot close HDF5 file");
+  if (H5Fclose(file_.release()) < 0) {
+    const std::string reason = LastSystemError();
+    H5Eclear2(H5E_DEFAULT);
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+    throw Error(path_.string() + ": cannot write " + temp_path_.string() + " (" +
+                (reason.empty() ? "HDF5 could not flush it" : reason) +
+                "); the previous file, if any, is unchanged");
+  }
   CommitTemporary(temp_path_, path_);
   committed_ = true;
 }

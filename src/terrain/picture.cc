@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -47,8 +49,9 @@ void SavePng(const std::filesystem::path& path, int width, int height,
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     std::fclose(fp);
+    const std::string reason = std::strerror(errno);
     std::filesystem::remove(temp);
-    throw Error(path.string() + ": cannot write PNG");
+    throw Error(path.string() + ": cannot write " + temp.string() + " (" + reason + ")");
   }
   png_init_io(png, fp);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
@@ -58,7 +61,11 @@ void SavePng(const std::filesystem::path& path, int width, int height,
     png_write_row(png, const_cast<png_bytep>(rgb.data() + static_cast<size_t>(r) * width * 3));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(fp) != 0) throw Error(path.string() + ": cannot write PNG");
+  if (std::fclose(fp) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::filesystem::remove(temp);
+    throw Error(path.string() + ": cannot write " + temp.string() + " (" + reason + ")");
+  }
   CommitTemporary(temp, path);
 }
 
