@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/config_options.h"
+#include "core/output_lock.h"
 #include "core/up_to_date.h"
 #include "eval/evaluation_file.h"
 #include "stages/evaluate_stage.h"
@@ -41,6 +42,7 @@ void AddEvaluateCommand(CLI::App& app) {
     stages::EvaluateOptions run;
     run.out = options->out.empty() ? std::filesystem::path("artifacts/eval") / (config.name + ".h5")
                                    : options->out;
+    const OutputLock lock(run.out);
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     if (!options->force && CheckFreshness(run.out, eval::EvaluateHeader(config, yaml)).freshness ==

@@ -14,6 +14,7 @@
 #include "cli/tool_commands.h"
 #include "cli/train_expert_command.h"
 #include "cli/train_high_command.h"
+#include "cli/training_command.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/version.h"
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);  // prints the help, the version or the error
     return status == 0 ? 0 : 2;
+  } catch (const mtac::cli::ExitStatus& e) {
+    return e.status;
   } catch (const mtac::Error& e) {
     std::fprintf(stderr, "mtac: error: %s\n", e.what());
     return 1;

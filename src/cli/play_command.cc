@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/validators.h"
+#include "core/output_lock.h"
 #include "report/training_plots.h"
 #include "stages/play_stage.h"
 
@@ -40,6 +41,7 @@ void AddPlayCommand(CLI::App& app) {
   command->callback([o, gait, heading, heading_option] {
     if (!gait->empty()) o->gait_plot = *gait;
     if (heading_option->count() > 0) o->heading_rad = *heading;
+    const OutputLock lock(o->out);
     const auto s = stages::RunPlay(*o);
     std::printf(
         "play: %d episodes of %.1f s at command (%.2f, %.2f, %.2f): %d falls; mean |v_x error| "

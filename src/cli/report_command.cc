@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_lock.h"
 #include "core/provenance.h"
 #include "core/sha256.h"
 #include "stages/report_stage.h"
@@ -48,6 +49,7 @@ void AddReportCommand(CLI::App& app) {
     // evaluation file's fingerprint, the paper's numbers, the report stage version).
     // Inputs are fingerprinted only once they exist (a missing one is RunReport's one-line
     // error, "FILE: file not found", not a hashing error).
+    const OutputLock lock(o->out);
     const std::filesystem::path stamp = o->out / ".fingerprint";
     const auto fingerprint = [&] {
       return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +

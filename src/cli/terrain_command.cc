@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/config_options.h"
+#include "core/output_lock.h"
 #include "core/up_to_date.h"
 #include "stages/terrain_stage.h"
 
@@ -37,6 +38,7 @@ void AddTerrainCommand(CLI::App& app) {
       std::cout << yaml;
       return;
     }
+    const OutputLock lock(options->out);
     std::optional<std::filesystem::path> picture;
     if (!options->no_picture)
       picture = options->picture.empty()

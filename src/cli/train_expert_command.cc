@@ -6,6 +6,7 @@
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "core/output_lock.h"
 #include "policy/policy_file.h"
 #include "policy/train_expert_continuation.h"
 #include "stages/train_expert_stage.h"
@@ -31,6 +32,7 @@ void AddTrainExpertCommand(CLI::App& app) {
     }
     stages::TrainExpertOptions run;
     run.out = TrainingOutput(*options, config.name);
+    const OutputLock lock(run.out);
     run.resume = options->resume;
     if (!options->resume && !options->force) {
       const TrainingStart start = DecideTrainingStart(

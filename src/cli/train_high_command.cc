@@ -6,6 +6,7 @@
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "core/output_lock.h"
 #include "hrl/high_policy_file.h"
 #include "stages/train_high_stage.h"
 
@@ -29,6 +30,7 @@ void AddTrainHighCommand(CLI::App& app) {
     }
     stages::TrainHighOptions run;
     run.out = TrainingOutput(*options, config.name);
+    const OutputLock lock(run.out);
     run.resume = options->resume;
     if (!options->resume && !options->force) {
       const TrainingStart start = DecideTrainingStart(

@@ -39,7 +39,7 @@ const std::atomic<bool>* InstallStopHandlers() {
 void ExitIfInterrupted(const std::string& stage, bool interrupted) {
   if (!interrupted) return;
   std::printf("%s: continue with the same command and --resume\n", stage.c_str());
-  std::exit(130);
+  throw ExitStatus{130};
 }
 
 }  // namespace mtac::cli

@@ -34,7 +34,14 @@ std::filesystem::path TrainingOutput(const TrainingCommandOptions& options,
 // polls.
 const std::atomic<bool>* InstallStopHandlers();
 
-// After a run that a stop request interrupted: says how to continue and exits with 130.
+// Thrown to end mtac with `status` once the stack has unwound (so that locks and files are
+// released); main returns it.
+struct ExitStatus {
+  int status = 0;
+};
+
+// After a run that a stop request interrupted: says how to continue and ends mtac with status 130
+// (throws ExitStatus).
 void ExitIfInterrupted(const std::string& stage, bool interrupted);
 
 }  // namespace mtac::cli

@@ -1,4 +1,4 @@
-add_library(mtac_core STATIC
+add_library(mtac_core STATIC output_lock.cc
   atomic_file.cc
   config.cc
   config_check.cc

@@ -60,9 +60,12 @@ bool ParseBool(const std::string& text, bool& out) {
 std::string Expectation(const std::string& noun, const Check& check) {
   const std::string adjective = check.Describe();
   if (!check.allowed().empty()) return adjective;  // "one of {a, b}"
-  if (adjective.empty()) return (noun[0] == 'i' ? "an " : "a ") + noun;
-  if (adjective.rfind("in [", 0) == 0) return "a " + noun + " " + adjective;
-  return "a " + adjective + " " + noun;
+  const auto article = [](const std::string& word) {
+    return std::string("aeiou").find(word[0]) != std::string::npos ? "an " : "a ";
+  };
+  if (adjective.empty()) return article(noun) + noun;
+  if (adjective.rfind("in [", 0) == 0) return article(noun) + noun + " " + adjective;
+  return article(adjective) + adjective + " " + noun;
 }
 
 std::string FormatDouble(double value) {

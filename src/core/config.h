@@ -23,6 +23,7 @@
 // those or of sections, and nested sections.
 
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <filesystem>
@@ -83,6 +84,9 @@ std::string DescribeNode(const YAML::Node& node);
 bool ParseInt64(const std::string& text, int64_t& out);
 bool ParseUint64(const std::string& text, uint64_t& out);
 bool ParseDouble(const std::string& text, double& out);
+// The largest magnitude a floating-point config value may have, and how messages say so.
+inline constexpr double kMaxMagnitude = 1e9;
+inline constexpr char kMagnitudeNote[] = " (at most 1e9 in magnitude)";
 bool ParseBool(const std::string& text, bool& out);
 // "a positive integer", "a number in [0, 1]", "one of {a, b}".
 std::string Expectation(const std::string& noun, const Check& check);
@@ -151,8 +155,12 @@ class YamlReader {
       value = static_cast<T>(v);
     } else if constexpr (std::is_floating_point_v<T>) {
       double v = 0.0;
-      const std::string expected = detail::Expectation("number", check);
-      if (!node.IsScalar() || !detail::ParseDouble(node.Scalar(), v) || !check.Accepts(v))
+      // Finite, and never beyond detail::kMaxMagnitude: no physical quantity, gain or scale here
+      // is meaningful there, and such values only overflow or exhaust memory downstream.
+      const std::string expected =
+          detail::Expectation("number", check) + (check.bounded() ? "" : detail::kMagnitudeNote);
+      if (!node.IsScalar() || !detail::ParseDouble(node.Scalar(), v) || !check.Accepts(v) ||
+          std::abs(v) > detail::kMaxMagnitude)
         Fail(path, expected, node);
       value = static_cast<T>(v);
     } else if constexpr (std::is_same_v<T, std::string>) {

@@ -37,6 +37,8 @@ class Check {
   const std::vector<std::string>& allowed() const { return allowed_; }
   bool omitted_at_default() const { return omitted_at_default_; }
   bool min_max() const { return min_max_; }
+  // Whether it bounds the value on both sides (a range).
+  bool bounded() const { return kind_ == Kind::kRange; }
 
  private:
   enum class Kind { kNone, kPositive, kNonNegative, kRange, kOneOf };

@@ -73,7 +73,7 @@ struct DomainRandConfig {
   void Visit(V& v) {
     v("randomize_friction", randomize_friction);
     v("friction_range", friction_range, config::Check::NonNegative().MinMax());
-    v("num_friction_buckets", num_friction_buckets, config::Check::Positive());
+    v("num_friction_buckets", num_friction_buckets, config::Check::Range(1, 65536));
     v("randomize_base_mass", randomize_base_mass);
     v("added_mass_range_kg", added_mass_range_kg, config::Check().MinMax());
     v("push_robots", push_robots);
@@ -95,7 +95,7 @@ struct EnvConfig {
   DomainRandConfig domain_rand;
   template <class V>
   void Visit(V& v) {
-    v("num_envs", num_envs, config::Check::Positive());
+    v("num_envs", num_envs, config::Check::Range(1, 65536));
     v("episode_length_s", episode_length_s, config::Check::Positive());
     v("clip_actions", clip_actions, config::Check::Positive());
     v("terrain", terrain);

@@ -46,7 +46,7 @@ struct RowSweepConfig {
     v("terrain_types", terrain_types, Check::OneOf({"stairs", "bumpy", "steps"}));
     v("difficulty_scales", difficulty_scales, Check::Positive());
     v("velocities_mps", velocities_mps, Check::Positive());
-    v("num_trials", num_trials, Check::NonNegative());
+    v("num_trials", num_trials, Check::Range(0, 100000));
   }
 };
 
@@ -66,9 +66,9 @@ struct TestMapSweepConfig {
     v("terrain_file", terrain_file);
     v("policies", policies);
     v("velocities_mps", velocities_mps, Check::Positive());
-    v("num_trials", num_trials, Check::NonNegative());
+    v("num_trials", num_trials, Check::Range(0, 100000));
     v("difficulty_scales", difficulty_scales, Check::Positive());
-    v("num_trials_per_band", num_trials_per_band, Check::NonNegative());
+    v("num_trials_per_band", num_trials_per_band, Check::Range(0, 100000));
   }
 };
 

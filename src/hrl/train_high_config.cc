@@ -10,6 +10,12 @@ std::string TrainHighConfig::Validate() const {
     return "episodes.command_speeds_mps: at least one speed is needed";
   if (episodes.tile_difficulty_range[1] < episodes.tile_difficulty_range[0])
     return "episodes.tile_difficulty_range: the upper bound is below the lower bound";
+  if (const std::string budget =
+          ppo.CheckBudget(static_cast<long>(episodes.num_envs_per_terrain) *
+                              static_cast<long>(episodes.terrain_files.size()),
+                          "episodes.num_envs_per_terrain * (number of terrain files)");
+      !budget.empty())
+    return budget;
   return controller.Validate();
 }
 

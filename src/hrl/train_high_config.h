@@ -38,7 +38,7 @@ struct HighLevelEpisodes {
     v("goal_distance_m", goal_distance_m, Check::Positive());
     v("tile_difficulty_range", tile_difficulty_range, Check::Range(0.0, 1.0).MinMax());
     v("terrain_files", terrain_files);
-    v("num_envs_per_terrain", num_envs_per_terrain, Check::Positive());
+    v("num_envs_per_terrain", num_envs_per_terrain, Check::Range(1, 65536));
   }
 };
 

@@ -13,6 +13,8 @@ env::RewardConfig TrainExpertConfig::RewardsAt(long iteration) const {
 
 std::string TrainExpertConfig::Validate() const {
   if (const std::string sim_problem = sim.Validate(); !sim_problem.empty()) return sim_problem;
+  if (const std::string budget = ppo.CheckBudget(env.num_envs, "env.num_envs"); !budget.empty())
+    return budget;
   const long transitions = static_cast<long>(env.num_envs) * ppo.num_steps_per_env;
   if (transitions < ppo.num_mini_batches)
     return "ppo.num_mini_batches: expected at most env.num_envs * ppo.num_steps_per_env = " +

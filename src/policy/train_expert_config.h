@@ -22,8 +22,8 @@ struct TrainSchedule {
   int save_interval = 50;     // write the policy file every this many iterations (and at the end)
   template <class V>
   void Visit(V& v) {
-    v("max_iterations", max_iterations, config::Check::Positive());
-    v("save_interval", save_interval, config::Check::Positive());
+    v("max_iterations", max_iterations, config::Check::Range(1, 10000000));
+    v("save_interval", save_interval, config::Check::Range(1, 10000000));
   }
 };
 

@@ -41,9 +41,9 @@ struct PpoConfig {
   template <class V>
   void Visit(V& v) {
     using config::Check;
-    v("num_steps_per_env", num_steps_per_env, Check::Positive());
-    v("num_learning_epochs", num_learning_epochs, Check::Positive());
-    v("num_mini_batches", num_mini_batches, Check::Positive());
+    v("num_steps_per_env", num_steps_per_env, Check::Range(1, 100000));
+    v("num_learning_epochs", num_learning_epochs, Check::Range(1, 1000));
+    v("num_mini_batches", num_mini_batches, Check::Range(1, 65536));
     v("clip_param", clip_param, Check::Positive());
     v("entropy_coef", entropy_coef, Check::NonNegative());
     v("value_loss_coef", value_loss_coef, Check::NonNegative());
@@ -55,12 +55,30 @@ struct PpoConfig {
     v("gamma", gamma, Check::Range(0.0, 1.0));
     v("lam", lam, Check::Range(0.0, 1.0));
     v("init_noise_std", init_noise_std, Check::Positive());
-    v("actor_hidden_dims", actor_hidden_dims, Check::Positive());
-    v("critic_hidden_dims", critic_hidden_dims, Check::Positive());
+    v("actor_hidden_dims", actor_hidden_dims, Check::Range(1, 4096));
+    v("critic_hidden_dims", critic_hidden_dims, Check::Range(1, 4096));
     v("activation", activation, Check::OneOf({"elu", "relu", "tanh", "identity"}));
     v("num_work_shards", num_work_shards, Check::Range(1, 64));
-    v("gradient_chunk_rows", gradient_chunk_rows, Check::Positive());
+    v("gradient_chunk_rows", gradient_chunk_rows, Check::Range(1, 65536));
   }
+
+  // What the learner would allocate for `num_envs` robots, checked before it is built: "" when
+  // within kMaxRolloutTransitions transitions per rollout and kMaxHiddenLayers hidden layers per
+  // network, else the message.
+  std::string CheckBudget(long num_envs, const std::string& num_envs_key) const {
+    const long transitions = num_envs * static_cast<long>(num_steps_per_env);
+    if (transitions > kMaxRolloutTransitions)
+      return "ppo.num_steps_per_env: " + num_envs_key +
+             " * ppo.num_steps_per_env = " + std::to_string(transitions) +
+             " transitions per rollout, more than the " + std::to_string(kMaxRolloutTransitions) +
+             " accepted";
+    if (actor_hidden_dims.size() > kMaxHiddenLayers || critic_hidden_dims.size() > kMaxHiddenLayers)
+      return "ppo.actor_hidden_dims, ppo.critic_hidden_dims: expected at most " +
+             std::to_string(kMaxHiddenLayers) + " hidden layers";
+    return "";
+  }
+  static constexpr long kMaxRolloutTransitions = 1L << 22;
+  static constexpr size_t kMaxHiddenLayers = 16;
 };
 
 }  // namespace mtac::rl

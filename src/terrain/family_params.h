@@ -95,7 +95,7 @@ struct DiscreteObstaclesParams {  // the paper's "steps": random rectangular blo
     v("height_m", height_m);
     v("min_size_m", min_size_m, Check::Positive());
     v("max_size_m", max_size_m, Check::Positive());
-    v("num_rects", num_rects, Check::NonNegative());
+    v("num_rects", num_rects, Check::Range(0, 100000));
     v("platform_size_m", platform_size_m, Check::NonNegative());
   }
 };

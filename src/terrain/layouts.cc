@@ -21,6 +21,19 @@ struct TileSpec {
 TerrainMap Compose(const TerrainConfig& config, int num_rows, int num_cols,
                    const std::vector<TileSpec>& specs) {
   const RasterConfig& r = config.raster;
+  // The size is checked in floating point before anything is allocated or converted to int.
+  const double cells_x = num_rows * std::floor(r.tile_length_m / r.horizontal_scale_m) +
+                         2 * std::floor(r.border_size_m / r.horizontal_scale_m);
+  const double cells_y = num_cols * std::floor(r.tile_width_m / r.horizontal_scale_m) +
+                         2 * std::floor(r.border_size_m / r.horizontal_scale_m);
+  if (cells_x * cells_y > kMaxHeightfieldCells) {
+    std::ostringstream m;
+    m << "terrain: the heightfield would have " << cells_x << " x " << cells_y
+      << " cells, more than the " << kMaxHeightfieldCells
+      << " accepted (raster.horizontal_scale_m, raster.tile_length_m, raster.tile_width_m, "
+         "raster.border_size_m and the numbers of rows and columns set it)";
+    throw Error(m.str());
+  }
   const int tile_px = static_cast<int>(r.tile_length_m / r.horizontal_scale_m);
   const int tile_py = static_cast<int>(r.tile_width_m / r.horizontal_scale_m);
   const int border = static_cast<int>(r.border_size_m / r.horizontal_scale_m);

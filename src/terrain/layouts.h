@@ -7,6 +7,10 @@
 
 namespace mtac::terrain {
 
+// The most heightfield cells a terrain may have (1 GiB of heights; the largest map mtac's configs
+// make has about 6 million): BuildTerrain refuses more before allocating.
+inline constexpr double kMaxHeightfieldCells = 268435456.0;
+
 // Builds the terrain the config describes (config.layout selects the layout). Deterministic in
 // config.seed: tile (row, col) uses the stream MakeRng(seed, "terrain", index) of its own index,
 // so one tile's content never depends on another's.

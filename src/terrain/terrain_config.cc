@@ -1,7 +1,9 @@
 #include "terrain/terrain_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace mtac::terrain {
 namespace {
@@ -23,10 +25,15 @@ std::string CheckShares(const std::vector<FamilyShare>& shares, const std::strin
 }  // namespace
 
 std::string TerrainConfig::Validate() const {
-  const int tile_px = static_cast<int>(raster.tile_length_m / raster.horizontal_scale_m);
-  const int tile_py = static_cast<int>(raster.tile_width_m / raster.horizontal_scale_m);
+  // In floating point: a tiny cell size must not overflow an int into a misleading message.
+  const double tile_px = std::floor(raster.tile_length_m / raster.horizontal_scale_m);
+  const double tile_py = std::floor(raster.tile_width_m / raster.horizontal_scale_m);
   if (tile_px < 2 || tile_py < 2)
-    return "raster.tile_length_m: expected a tile of at least 2 x 2 cells";
+    return "raster.tile_length_m, raster.tile_width_m: expected a tile of at least 2 x 2 cells of "
+           "raster.horizontal_scale_m";
+  if (tile_px > 100000 || tile_py > 100000)
+    return "raster.horizontal_scale_m: expected at most 100000 cells along a tile, got " +
+           std::to_string(static_cast<long long>(std::max(tile_px, tile_py)));
   if (layout == "curriculum") return CheckShares(curriculum.families, "curriculum.families", true);
   if (layout == "eval_rows") {
     if (eval_rows.types.empty()) return "eval_rows.types: expected at least one type";

@@ -48,8 +48,8 @@ struct CurriculumConfig {
   std::vector<FamilyShare> families = {{"flat", 1.0}};
   template <class V>
   void Visit(V& v) {
-    v("num_rows", num_rows, Check::Positive());
-    v("num_cols", num_cols, Check::Positive());
+    v("num_rows", num_rows, Check::Range(1, 100));
+    v("num_cols", num_cols, Check::Range(1, 100));
     v("families", families);
   }
 };
@@ -78,8 +78,8 @@ struct EvalRowsConfig {
   void Visit(V& v) {
     v("types", types);
     v("difficulty_scales", difficulty_scales, Check::NonNegative());
-    v("num_sections", num_sections, Check::Positive());
-    v("num_realizations", num_realizations, Check::Positive());
+    v("num_sections", num_sections, Check::Range(1, 100));
+    v("num_realizations", num_realizations, Check::Range(1, 100));
     v("start_margin_m", start_margin_m, Check::Positive());
   }
 };
@@ -94,7 +94,7 @@ struct TestMapBandsConfig {
   template <class V>
   void Visit(V& v) {
     v("difficulty_scales", difficulty_scales, Check::Range(0.0, 1.0));
-    v("num_maps", num_maps, Check::Positive());
+    v("num_maps", num_maps, Check::Range(1, 100));
     v("families", families);
   }
   bool operator==(const TestMapBandsConfig&) const = default;
@@ -113,8 +113,8 @@ struct TestMapConfig {
   TestMapBandsConfig bands;
   template <class V>
   void Visit(V& v) {
-    v("num_maps", num_maps, Check::Positive());
-    v("num_sections", num_sections, Check::Positive());
+    v("num_maps", num_maps, Check::Range(1, 100));
+    v("num_sections", num_sections, Check::Range(1, 100));
     v("families", families);
     v("difficulty_range", difficulty_range, Check::Range(0.0, 1.0).MinMax());
     v("start_margin_m", start_margin_m, Check::Positive());

@@ -56,15 +56,17 @@ TEST_CASE("mtac terrain config errors: one line, exit 1, previous output untouch
   };
   const Case cases[] = {
       {"curriculum: {num_rows: -3}\n", "",
-       config + ": curriculum.num_rows: expected a positive integer, got -3"},
+       config + ": curriculum.num_rows: expected an integer in [1, 100], got -3"},
       {"curriculum: {num_rowz: 3}\n", "", config + ": curriculum.num_rowz: unknown key"},
       {"curriculum: {num_rows: many}\n", "",
-       config + ": curriculum.num_rows: expected a positive integer, got many"},
+       config + ": curriculum.num_rows: expected an integer in [1, 100], got many"},
       {"raster: {horizontal_scale_m: 0}\n", "",
-       config + ": raster.horizontal_scale_m: expected a positive number, got 0"},
+       config +
+           ": raster.horizontal_scale_m: expected a positive number (at most 1e9 in magnitude), "
+           "got 0"},
       {kSmall, " --set curriculum.num_rows", "--set curriculum.num_rows: expected key.path=value"},
       {kSmall, " --set curriculum.num_rows=0",
-       "--set curriculum.num_rows=0: curriculum.num_rows: expected a positive integer, got 0"},
+       "--set curriculum.num_rows=0: curriculum.num_rows: expected an integer in [1, 100], got 0"},
       {kSmall, " --profile " + (dir / "missing_profile.yaml").string(),
        (dir / "missing_profile.yaml").string() + ": cannot open file"},
   };

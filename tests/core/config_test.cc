@@ -74,8 +74,9 @@ TEST_CASE("Strict loading: each error is one line naming source, key, expectatio
   CHECK_THROWS_WITH(FromText("enabled: maybe"),
                     "test.yaml: enabled: expected true or false, got maybe");
   CHECK_THROWS_WITH(FromText("scales: 3"), "test.yaml: scales: expected a list, got 3");
-  CHECK_THROWS_WITH(FromText("scales: [1, -2]"),
-                    "test.yaml: scales[1]: expected a non-negative number, got -2");
+  CHECK_THROWS_WITH(
+      FromText("scales: [1, -2]"),
+      "test.yaml: scales[1]: expected a non-negative number (at most 1e9 in magnitude), got -2");
   CHECK_THROWS_WITH(FromText("grid: 5"), "test.yaml: grid: expected a map, got 5");
   CHECK_THROWS_WITH(FromText("seed: -1"),
                     "test.yaml: seed: expected a non-negative integer, got -1");

@@ -37,8 +37,9 @@ TEST_CASE("PpoConfig loads strictly from YAML and round-trips", "[ppo_config]") 
   const PpoConfig again = config::LoadFromText<PpoConfig>(config::ToYaml(c), "round trip");
   CHECK(config::ToYaml(again) == config::ToYaml(c));
 
-  REQUIRE_THROWS_WITH(config::LoadFromText<PpoConfig>("learning_rate: -1\n", "bad.yaml"),
-                      "bad.yaml: learning_rate: expected a positive number, got -1");
+  REQUIRE_THROWS_WITH(
+      config::LoadFromText<PpoConfig>("learning_rate: -1\n", "bad.yaml"),
+      "bad.yaml: learning_rate: expected a positive number (at most 1e9 in magnitude), got -1");
   REQUIRE_THROWS_WITH(config::LoadFromText<PpoConfig>("schedule: cosine\n", "bad.yaml"),
                       Catch::Matchers::Contains("bad.yaml: schedule:"));
   REQUIRE_THROWS_WITH(config::LoadFromText<PpoConfig>("num_epochs: 3\n", "bad.yaml"),
