@@ -19,6 +19,25 @@
 #include "core/hdf5_file.h"
 #include "core/version.h"
 
+namespace {
+
+// Every error is one line (docs/cli.md): line breaks inside a message, from a multi-line YAML value
+// or a file name, are written as "\n".
+std::string OneLine(const std::string& message) {
+  std::string line;
+  for (char c : message) {
+    if (c == '\n')
+      line += "\\n";
+    else if (c == '\r')
+      line += "\\r";
+    else
+      line += c;
+  }
+  return line;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   mtac::h5::PrepareHdf5();
   CLI::App app{
@@ -50,10 +69,10 @@ int main(int argc, char** argv) {
   } catch (const mtac::cli::ExitStatus& e) {
     return e.status;
   } catch (const mtac::Error& e) {
-    std::fprintf(stderr, "mtac: error: %s\n", e.what());
+    std::fprintf(stderr, "mtac: error: %s\n", OneLine(e.what()).c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mtac: error: %s\n", e.what());
+    std::fprintf(stderr, "mtac: error: %s\n", OneLine(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -1,9 +1,23 @@
 #include "core/config_check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace mtac::config {
+namespace {
+
+// Whole numbers in full ("10000000", not "1e+07"), others as the stream writes them.
+std::string Number(double value) {
+  std::ostringstream s;
+  if (value == std::floor(value) && std::abs(value) < 1e15)
+    s << static_cast<long long>(value);
+  else
+    s << value;
+  return s.str();
+}
+
+}  // namespace
 
 Check Check::Positive() {
   Check c;
@@ -48,7 +62,7 @@ std::string Check::Describe() const {
     case Kind::kNonNegative:
       return "non-negative";
     case Kind::kRange:
-      s << "in [" << lo_ << ", " << hi_ << "]";
+      s << "in [" << Number(lo_) << ", " << Number(hi_) << "]";
       return s.str();
     case Kind::kOneOf:
       s << "one of {";

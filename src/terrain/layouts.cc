@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.h"
@@ -28,8 +29,8 @@ TerrainMap Compose(const TerrainConfig& config, int num_rows, int num_cols,
                          2 * std::floor(r.border_size_m / r.horizontal_scale_m);
   if (cells_x * cells_y > kMaxHeightfieldCells) {
     std::ostringstream m;
-    m << "terrain: the heightfield would have " << cells_x << " x " << cells_y
-      << " cells, more than the " << kMaxHeightfieldCells
+    m << std::fixed << std::setprecision(0) << "terrain: the heightfield would have " << cells_x
+      << " x " << cells_y << " cells, more than the " << kMaxHeightfieldCells
       << " accepted (raster.horizontal_scale_m, raster.tile_length_m, raster.tile_width_m, "
          "raster.border_size_m and the numbers of rows and columns set it)";
     throw Error(m.str());
