@@ -80,6 +80,44 @@ TEST_CASE("An uncommitted writer leaves the previous file untouched and no temp 
   CHECK_FALSE(std::filesystem::exists(dir / "out.h5.tmp"));
 }
 
+TEST_CASE("A stale PATH.tmp of a killed run is overwritten, and the new file is checksummed",
+          "[core][hdf5]") {
+  mtac::testing::TempDir dir("hdf5_stale_tmp");
+  const auto path = dir / "out.h5";
+  mtac::testing::WriteText(dir / "out.h5.tmp", std::string(100000, 'x'));
+  {
+    Writer w(path);
+    w.WriteArray("/weights", std::vector<float>{1.0f, 2.0f, 3.0f});
+    w.WriteScalar("/step", int64_t{7});
+    w.WriteStrings("/names", {"a", "bc"});
+    w.SetAttribute("/", "note", "text");
+    w.Commit();
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / "out.h5.tmp"));
+  const Reader r(path);
+  CHECK(r.ReadArray<float>("/weights").data == std::vector<float>{1.0f, 2.0f, 3.0f});
+  CHECK(r.ReadStrings("/names") == std::vector<std::string>{"a", "bc"});
+  CHECK(r.GetStringAttribute("/", "note") == "text");
+  // Arrays carry the Fletcher-32 filter, scalars are compact (in the checksummed object header).
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t weights = H5Dopen2(file, "/weights", H5P_DEFAULT);
+  const hid_t weights_dcpl = H5Dget_create_plist(weights);
+  bool fletcher = false;
+  for (int k = 0; k < H5Pget_nfilters(weights_dcpl); ++k) {
+    unsigned flags = 0;
+    size_t n = 0;
+    fletcher |= H5Pget_filter2(weights_dcpl, static_cast<unsigned>(k), &flags, &n, nullptr, 0,
+                               nullptr, nullptr) == H5Z_FILTER_FLETCHER32;
+  }
+  CHECK(fletcher);
+  const hid_t step = H5Dopen2(file, "/step", H5P_DEFAULT);
+  const hid_t step_dcpl = H5Dget_create_plist(step);
+  CHECK(H5Pget_layout(step_dcpl) == H5D_COMPACT);
+  for (hid_t id : {step_dcpl, weights_dcpl}) H5Pclose(id);
+  for (hid_t id : {step, weights}) H5Dclose(id);
+  H5Fclose(file);
+}
+
 TEST_CASE("Provenance round-trips and records input hashes", "[core][hdf5][provenance]") {
   mtac::testing::TempDir dir("hdf5_provenance");
   mtac::testing::WriteText(dir / "input.bin", "input bytes");
