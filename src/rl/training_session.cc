@@ -65,7 +65,8 @@ TrainingOutcome TrainingSession::Run(const TrainingSteps& steps) {
       if (const std::string bad = NonFiniteParameter(*steps.model); !bad.empty())
         throw Error(options_.out.string() + ": training diverged at iteration " +
                     std::to_string(done) + " (" + bad +
-                    "); the file keeps its last checkpoint, from before");
+                    "); nothing of that iteration is saved, the file keeps its last checkpoint "
+                    "if it has one");
     log_.Append(row);
     const bool last = done >= options_.max_iterations;
     const bool stop = options_.stop && options_.stop->load();
