@@ -25,7 +25,7 @@ struct TerrainUse {
   void Visit(V& v) {
     v("file", file);
     v("curriculum", curriculum);
-    v("max_init_terrain_level", max_init_terrain_level, config::Check::NonNegative());
+    v("max_init_terrain_level", max_init_terrain_level, config::Check::Range(0, 100));
     v("spawn_jitter_m", spawn_jitter_m, config::Check::NonNegative());
   }
 };
