@@ -100,7 +100,7 @@ struct TrialConfig {
     v("start_jitter_yaw_rad", start_jitter_yaw_rad, Check::NonNegative());
     v("heading_gain", heading_gain, Check::NonNegative());
     v("lookahead_m", lookahead_m, Check::NonNegative());
-    v("rollout_stride_steps", rollout_stride_steps, Check::Positive());
+    v("rollout_stride_steps", rollout_stride_steps, Check::Range(1, 100000));
     v("stuck_after_s", stuck_after_s, Check::NonNegative());
     v("stuck_progress_m", stuck_progress_m, Check::NonNegative());
     v("terrain_surface", terrain_surface, Check::OneOf({"policy", "trimesh", "bilinear"}));

@@ -57,8 +57,8 @@ struct ControllerConfig {
     // Added 2026-12-17; written out only when changed, so older controllers stay up to date.
     v("history", history, Check::OmittedAtDefault());
     v("height_samples", height_samples);
-    v("height_grid_x", height_grid_x, Check::Positive());
-    v("height_grid_y", height_grid_y, Check::Positive());
+    v("height_grid_x", height_grid_x, Check::Range(1, 64));
+    v("height_grid_y", height_grid_y, Check::Range(1, 64));
     v("height_spacing_m", height_spacing_m, Check::Positive());
     v("d_min_s", d_min_s, Check::Positive());
     v("d_max_s", d_max_s, Check::Positive());
