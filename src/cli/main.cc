@@ -21,7 +21,7 @@
 
 namespace {
 
-// Every error is one line (docs/cli.md): line breaks inside a message, from a multi-line YAML value
+// Every error is one line (docs/configuration.md): line breaks inside a message, from a multi-line YAML value
 // or a file name, are written as "\n".
 std::string OneLine(const std::string& message) {
   std::string line;
