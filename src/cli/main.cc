@@ -21,8 +21,8 @@
 
 namespace {
 
-// Every error is one line (docs/configuration.md): line breaks inside a message, from a multi-line YAML value
-// or a file name, are written as "\n".
+// Every error is one line (docs/configuration.md): line breaks inside a message, from a multi-line
+// YAML value or a file name, are written as "\n".
 std::string OneLine(const std::string& message) {
   std::string line;
   for (char c : message) {
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   // Usage errors: one line, like every other error, and exit status 2 (CLI11's own codes are
   // 100 and up, and its default message adds a second line).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "mtac: error: " + std::string(e.what()) + " (see mtac --help)\n";
+    return "mtac: error: " + OneLine(e.what()) + " (see mtac --help)\n";
   });
   mtac::cli::AddTerrainCommand(app);
   mtac::cli::AddTrainExpertCommand(app);

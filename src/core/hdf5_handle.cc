@@ -44,8 +44,14 @@ Handle IntermediateGroups() {
 
 Handle ChecksummedFileAccess() {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
   return fapl;
+}
+
+Handle CompactAttributesFileCreation() {
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_attr_phase_change(fcpl.get(), 65535, 0);
+  return fcpl;
 }
 
 Handle DatasetCreation(const std::vector<hsize_t>& dims, hsize_t count, bool compress) {
@@ -105,7 +111,9 @@ bool LastFailureWasChecksum() {
 }
 
 std::string LastFailureHint() {
-  return LastFailureWasChecksum() ? kChecksumHint : "truncated or corrupt?";
+  const std::string system = LastSystemError();
+  if (LastFailureWasChecksum()) return kChecksumHint;
+  return system.empty() ? "truncated or corrupt?" : system;
 }
 
 }  // namespace mtac::h5

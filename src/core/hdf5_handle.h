@@ -68,9 +68,15 @@ Handle FixedStringType(size_t width);
 Handle Dataspace(const std::vector<hsize_t>& dims);
 // Link-creation properties that create missing parent groups.
 Handle IntermediateGroups();
-// File-access properties for the files mtac writes: the HDF5 1.10 file format at least, whose
+// File-access properties for the files mtac writes: the HDF5 1.10 file format (fixed, whatever
+// the installed library's own latest is), whose
 // superblock, object headers (attributes, compact datasets) and chunk indexes carry checksums.
 Handle ChecksummedFileAccess();
+// File-creation properties that keep the root group's attributes in its object header (compact
+// storage, under the header's checksum) however many there are: in HDF5's dense storage, an
+// attribute over 4 KiB (such as config_yaml) would be a "huge object" without a checksum. An
+// attribute over 64 KiB cannot be compact; mtac writes none that large.
+Handle CompactAttributesFileCreation();
 // Dataset-creation properties for `dims` of `count` elements: a scalar is stored compact (inside
 // its checksummed object header); a non-empty array as one chunk with the Fletcher-32 checksum
 // filter, after byte shuffling and deflate when `compress`; an empty array as it is.

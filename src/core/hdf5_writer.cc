@@ -65,7 +65,8 @@ Writer::Writer(std::filesystem::path path, Mode mode) : path_(std::move(path)) {
   }
   // (The properties are held here: closing them before the error is read would clear it.)
   const Handle fapl = ChecksummedFileAccess();
-  file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
+  const Handle fcpl = CompactAttributesFileCreation();
+  file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
   if (!file_.valid()) {
     const std::string reason = LastSystemError();
     H5Eclear2(H5E_DEFAULT);
@@ -121,17 +122,18 @@ void Writer::WriteString(const std::string& name, const std::string& value) {
 
 void Writer::WriteFixedStrings(const std::string& name, const char* data, size_t width,
                                const std::vector<hsize_t>& dims) {
-  hsize_t count = 1;
-  for (hsize_t d : dims) count *= d;
-  // A compact dataset must fit its object header (64 KiB); a longer single string is contiguous.
+  // A compact dataset must fit its object header (64 KiB): a longer single string is stored as an
+  // array of one, in a checksummed chunk (ReadString reads either).
   constexpr size_t kCompactMaxBytes = 60000;
+  const std::vector<hsize_t> shape =
+      dims.empty() && width > kCompactMaxBytes ? std::vector<hsize_t>{1} : dims;
+  hsize_t count = 1;
+  for (hsize_t d : shape) count *= d;
   const Handle type = FixedStringType(width);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  const Handle space = Dataspace(dims);
+  const Handle space = Dataspace(shape);
   const Handle lcpl = IntermediateGroups();
-  const Handle dcpl = dims.empty() && width > kCompactMaxBytes
-                          ? Handle(H5Pcreate(H5P_DATASET_CREATE))
-                          : DatasetCreation(dims, count, count * width >= kCompressMinElements);
+  const Handle dcpl = DatasetCreation(shape, count, count * width >= kCompressMinElements);
   const Handle dset(H5Dcreate2(file_.get(), name.c_str(), type.get(), space.get(), lcpl.get(),
                                dcpl.get(), H5P_DEFAULT));
   const herr_t status = !dset.valid() ? -1

@@ -20,7 +20,14 @@ OutputLock::OutputLock(const std::filesystem::path& output) {
   lock_path_ = path;
   lock_path_ += ".lock";
   if (lock_path_.has_parent_path()) {
+    // The folders made here only to hold the lock are removed with it when they stay empty (a
+    // stage that fails leaves no new folder behind).
     std::error_code ec;
+    for (std::filesystem::path p = lock_path_.parent_path();
+         !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+      created_folders_.push_back(p);
+      if (p == p.parent_path()) break;
+    }
     std::filesystem::create_directories(lock_path_.parent_path(), ec);
   }
   // A lock file unlinked by a finishing holder between our open and flock would lock nothing:
@@ -61,8 +68,17 @@ OutputLock::OutputLock(const std::filesystem::path& output) {
 
 OutputLock::~OutputLock() {
   if (fd_ < 0) return;
-  ::unlink(lock_path_.c_str());  // while still holding it, so no one can lock the old file
+  // Unlinked while still held, so that no one can lock the old file; and only if the name still
+  // leads to the file held (someone may have removed it and another writer made a new one).
+  struct stat held {
+  }, named{};
+  if (::fstat(fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 &&
+      held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+    ::unlink(lock_path_.c_str());
   ::close(fd_);
+  std::error_code ec;
+  for (const std::filesystem::path& folder : created_folders_)  // innermost first
+    if (!std::filesystem::remove(folder, ec)) break;            // not empty (or gone): keep it
 }
 
 }  // namespace mtac

@@ -3,9 +3,11 @@
 // from before it decides what to do until it has written, so that a second mtac writing the same
 // PATH fails at once with a clear message instead of racing the first. The lock goes with the
 // process (a killed run leaves at most an unlocked PATH.lock, which the next run takes over);
-// the lock file is removed when the lock is released.
+// the lock file is removed when the lock is released, and so are the folders made for it if they
+// are still empty.
 
 #include <filesystem>
+#include <vector>
 
 namespace mtac {
 
@@ -20,6 +22,7 @@ class OutputLock {
 
  private:
   std::filesystem::path lock_path_;
+  std::vector<std::filesystem::path> created_folders_;  // innermost first
   int fd_ = -1;
 };
 

@@ -61,7 +61,7 @@ void ReadTensors(const h5::Reader& reader, const std::string& prefix, const Acto
       if (!std::isfinite(array.data[k]))
         throw Error(reader.path().string() + ": " + prefix + tensor.name + "[" + std::to_string(k) +
                     "] is " + std::to_string(array.data[k]) +
-                    ": the network is unusable (a diverged run or a damaged file)");
+                    ": the stored learner state is unusable (a diverged run or a damaged file)");
     std::copy(array.data.begin(), array.data.end(), flat + tensor.offset);
   }
 }

@@ -95,6 +95,18 @@ void FlipBit(const fs::path& file, const std::string& dataset) {
   io.write(&byte, 1);
 }
 
+constexpr char kChecksumMessage[] = "checksum mismatch: the file is corrupted";
+
+// Flips one bit of the resolved config text stored in the root attribute config_yaml (found by
+// its key "seed: ", which every config has and no dataset holds).
+void FlipConfigBit(const fs::path& file) {
+  std::string bytes = mtac::testing::ReadText(file);
+  const size_t at = bytes.find("seed: ");
+  REQUIRE(at != std::string::npos);
+  bytes[at + 2] = static_cast<char>(bytes[at + 2] ^ 0x01);
+  std::ofstream(file, std::ios::binary) << bytes;
+}
+
 // Rewrites element 0 of a float dataset as NaN (HDF5 recomputes the checksum: only mtac's own
 // check of the values can catch it).
 void WriteNan(const fs::path& file, const std::string& dataset) {
@@ -142,9 +154,10 @@ struct Damage {
 // The damages of one artifact: `dataset` is flipped, `weight` (if any) set to NaN.
 std::vector<Damage> Damages(const std::string& dataset, const std::string& weight) {
   std::vector<Damage> damages = {
-      {"truncated", Truncate, ""},
+      {"truncated", Truncate, "cannot open HDF5 file"},
+      {"a flipped bit in the root attribute config_yaml", FlipConfigBit, kChecksumMessage},
       {"a flipped bit in " + dataset, [=](const fs::path& f) { FlipBit(f, dataset); },
-       "checksum mismatch: the file is corrupted"},
+       kChecksumMessage},
       {"a wrong schema", [](const fs::path& f) { SetRootAttribute(f, "schema", "mtac.bogus"); },
        "'mtac.bogus'"},
       {"complete = 0", SetIncomplete, "an unfinished run (complete = 0"},
@@ -211,7 +224,7 @@ TEST_CASE("every reader refuses a damaged artifact with one line naming the file
     // run to resume, so it is not a damage here.
     auto damages = Damages("/optimizer/exp_avg/actor/layer_0/weight",
                            "/optimizer/exp_avg_sq/actor/layer_0/weight");
-    damages.erase(damages.begin() + 3);
+    damages.erase(damages.begin() + 4);
     damages[0].expected = "cannot be read";
     CheckRefused(p, "artifacts/policies/b.h5", damages,
                  "train-expert --quiet --profile smoke --config b.yaml "

@@ -26,6 +26,16 @@ TEST_CASE("a second writer of the same output fails at once", "[cli][lock]") {
   // The first writer, in the background (exec: its pid is the shell's).
   const pid_t first = ::fork();
   REQUIRE(first >= 0);
+  // However the test ends, the background run does not outlive it.
+  struct Reaper {
+    pid_t pid;
+    bool reaped = false;
+    ~Reaper() {
+      if (reaped) return;
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+  } reaper{first};
   if (first == 0) {
     const std::string command = "cd '" + dir.path().string() + "' && exec " + MTAC_BINARY + " " +
                                 train + " >first.out 2>first.err";
@@ -37,7 +47,9 @@ TEST_CASE("a second writer of the same output fails at once", "[cli][lock]") {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   REQUIRE(fs::exists(dir / "p.h5.lock"));
 
-  const auto second = mtac::testing::RunMtac(dir.path(), train, dir.path());
+  // (One iteration: were the lock broken, the test would not hang on a second long run.)
+  const auto second =
+      mtac::testing::RunMtac(dir.path(), train + " --set train.max_iterations=1", dir.path());
   CHECK(second.exit_code == 1);
   CHECK(second.err == "mtac: error: p.h5: another mtac process (pid " + std::to_string(first) +
                           ") is writing it (lock p.h5.lock); wait for it to finish or stop it\n");
@@ -51,8 +63,10 @@ TEST_CASE("a second writer of the same output fails at once", "[cli][lock]") {
   ::kill(first, SIGTERM);
   int status = 0;
   REQUIRE(::waitpid(first, &status, 0) == first);
+  reaper.reaped = true;
   INFO(mtac::testing::ReadText(dir / "first.err"));
-  CHECK(WIFEXITED(status));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);  // stopped, resumable
   CHECK(mtac::h5::Reader(dir / "p.h5").GetStringAttribute("/", "schema") == "mtac.policy");
   CHECK_FALSE(fs::exists(dir / "p.h5.lock"));
 }

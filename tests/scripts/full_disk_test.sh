@@ -82,7 +82,7 @@ if [[ -n $mounted ]]; then
   mount -t tmpfs -o size=320k tmpfs "$disk"
   check "train-expert filling the disk" train-expert --quiet --profile smoke --config expert.yaml \
     --out "$disk/run.h5"
-  h5dump -H "$disk/run.h5" >/dev/null || fail "the last checkpoint of the run is not readable"
+  h5dump "$disk/run.h5" >/dev/null || fail "the last checkpoint of the run is not readable"
   [[ -z $(find "$disk" -name '*.tmp') ]] || fail "temporary files left behind"
   echo "full disk during a run: failed cleanly, its last checkpoint readable"
 fi
