@@ -57,7 +57,7 @@ TEST_CASE("every bad input in the corpus is one clear line and changes nothing",
       ReadCorpus(fs::path(MTAC_SOURCE_DIR) / "tests/data/bad_inputs.txt");
   REQUIRE(cases.size() >= 60);
   mtac::testing::TempDir dir("cli_bad_inputs");
-  fs::create_directory_symlink(fs::path(MTAC_SOURCE_DIR) / "configs", dir / "configs");
+  mtac::testing::WriteTinyTerrainConfigs(dir.path());
   fs::create_directory(dir / "DIR");
   // The inputs the later stages need: a terrain, evaluation rows and two tiny policies.
   const auto run = [&](const std::string& args) {
@@ -65,12 +65,6 @@ TEST_CASE("every bad input in the corpus is one clear line and changes nothing",
     INFO(args << "\n" << r.err);
     REQUIRE(r.exit_code == 0);
   };
-  mtac::testing::WriteText(dir / "terrain.yaml",
-                           "seed: 2\ncurriculum: {num_rows: 2, num_cols: 2}\n"
-                           "raster: {border_size_m: 1}\n");
-  mtac::testing::WriteText(dir / "rows.yaml",
-                           "seed: 3\nlayout: eval_rows\nraster: {border_size_m: 3}\n"
-                           "eval_rows: {num_sections: 1, num_realizations: 1}\n");
   run("terrain --config terrain.yaml --out t.h5 --no-picture");
   run("terrain --config rows.yaml --out rows.h5 --no-picture");
   for (const char* name : {"p", "q"}) {

@@ -38,6 +38,20 @@ inline RunResult RunMtac(const TempDir& dir, const std::string& args) {
   return RunMtac(dir.path(), args, dir.path());
 }
 
+// The folder of a tiny pipeline: configs/ (a link to the project's, for the profiles), and
+// terrain.yaml (a 2 x 2 curriculum) and rows.yaml (one evaluation row section) to make its
+// terrain and evaluation rows from.
+inline void WriteTinyTerrainConfigs(const std::filesystem::path& dir) {
+  std::filesystem::create_directory_symlink(std::filesystem::path(MTAC_SOURCE_DIR) / "configs",
+                                            dir / "configs");
+  WriteText(dir / "terrain.yaml",
+            "seed: 2\nlayout: curriculum\ncurriculum: {num_rows: 2, num_cols: 2}\n"
+            "raster: {border_size_m: 1}\n");
+  WriteText(dir / "rows.yaml",
+            "seed: 3\nlayout: eval_rows\nraster: {border_size_m: 3}\n"
+            "eval_rows: {num_sections: 1, num_realizations: 1}\n");
+}
+
 inline size_t Lines(const std::string& s) {
   size_t n = 0;
   for (char c : s) n += c == '\n';

@@ -33,13 +33,7 @@ struct Pipeline {
     REQUIRE(r.exit_code == 0);
   }
   Pipeline() {
-    fs::create_directory_symlink(fs::path(MTAC_SOURCE_DIR) / "configs", dir / "configs");
-    mtac::testing::WriteText(dir / "terrain.yaml",
-                             "seed: 2\nlayout: curriculum\ncurriculum: {num_rows: 2, num_cols: 2}\n"
-                             "raster: {border_size_m: 1}\n");
-    mtac::testing::WriteText(dir / "rows.yaml",
-                             "seed: 3\nlayout: eval_rows\nraster: {border_size_m: 3}\n"
-                             "eval_rows: {num_sections: 1, num_realizations: 1}\n");
+    mtac::testing::WriteTinyTerrainConfigs(dir.path());
     for (const char* name : {"a", "b"})
       mtac::testing::WriteText(
           dir / (std::string(name) + ".yaml"),

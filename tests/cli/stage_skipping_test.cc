@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "cli/cli_run.h"
 #include "test_util.h"
 
 namespace {
@@ -18,13 +19,7 @@ namespace fs = std::filesystem;
 struct Pipeline {
   mtac::testing::TempDir dir{"cli_stage_skipping"};
   Pipeline() {
-    fs::create_directory_symlink(fs::path(MTAC_SOURCE_DIR) / "configs", dir / "configs");
-    mtac::testing::WriteText(dir / "terrain.yaml",
-                             "seed: 2\nlayout: curriculum\ncurriculum: {num_rows: 2, num_cols: 2}\n"
-                             "raster: {border_size_m: 1}\n");
-    mtac::testing::WriteText(dir / "rows.yaml",
-                             "seed: 3\nlayout: eval_rows\nraster: {border_size_m: 3}\n"
-                             "eval_rows: {num_sections: 1, num_realizations: 1}\n");
+    mtac::testing::WriteTinyTerrainConfigs(dir.path());
     mtac::testing::WriteText(dir / "expert.yaml",
                              "name: tiny\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
     mtac::testing::WriteText(
