@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "rl/bf16_gemm.h"
 #include "rl/gemm_rate.h"
 #include "rl/ppo.h"
 
@@ -36,6 +37,7 @@ double ProcessCpuSeconds() {
 
 struct NetResult {
   std::string net;
+  std::string precision = "fp32";  // of the update's products (ppo.numerics.precision)
   int threads = 1;
   double act_ms = 0.0;          // one Ppo::Act step for 1024 robots
   double policy_mean_ms = 0.0;  // actor mean only, 1024 robots
@@ -51,8 +53,10 @@ struct NetResult {
 
 // The previous work's defaults (24 steps, 5 epochs, 4 minibatches) for the given hidden sizes,
 // with enough work shards for `max_threads` threads (the default 2 for up to two).
-rl::PpoConfig NetConfig(const std::vector<int>& hidden, int max_threads) {
+rl::PpoConfig NetConfig(const std::vector<int>& hidden, int max_threads,
+                        const std::string& precision) {
   rl::PpoConfig config;
+  config.numerics.precision = precision;
   config.actor_hidden_dims = hidden;
   config.critic_hidden_dims = hidden;
   config.num_work_shards = std::max(config.num_work_shards, max_threads);
@@ -73,11 +77,13 @@ void FillRollout(rl::Ppo& ppo, uint64_t seed) {
   ppo.ComputeReturns();
 }
 
-NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden, int threads,
-                     int max_threads, std::vector<float>& params_after_update) {
-  const rl::PpoConfig config = NetConfig(hidden, max_threads);
+NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden,
+                     const std::string& precision, int threads, int max_threads,
+                     std::vector<float>& params_after_update) {
+  const rl::PpoConfig config = NetConfig(hidden, max_threads, precision);
   NetResult result;
   result.net = name;
+  result.precision = precision;
   result.threads = threads;
   {
     rl::Ppo rollout(config, kRolloutRobots, kObservationSize, kActionSize, 1, threads);
@@ -119,20 +125,23 @@ NetResult MeasureNet(const std::string& name, const std::vector<int>& hidden, in
 
 void PrintTable(const std::vector<NetResult>& results) {
   std::printf(
-      "mtac bench nn: float32, obs %d, %d actions; rollout inference for %d robots; PPO update of "
+      "mtac bench nn: obs %d, %d actions; rollout inference for %d robots; PPO update of "
       "%d envs x 24 steps = %d samples, 5 epochs x 4 minibatches\n",
       kObservationSize, kActionSize, kRolloutRobots, kUpdateEnvs, kUpdateEnvs * 24);
-  std::printf("%-5s %7s %7s %7s %8s %9s %9s %8s %9s %8s %8s %9s\n", "net", "threads", "act ms",
-              "mean ms", "update s", "upd cpu s", "samples/s", "upd GF/s", "gemm GF/s", "fraction",
-              "cpu frac", "identical");
+  std::printf("%-5s %5s %7s %7s %7s %8s %9s %9s %8s %9s %8s %8s %9s\n", "net", "prec", "threads",
+              "act ms", "mean ms", "update s", "upd cpu s", "samples/s", "upd GF/s", "gemm GF/s",
+              "fraction", "cpu frac", "identical");
   for (const NetResult& r : results)
-    std::printf("%-5s %7d %7.2f %7.2f %8.2f %9.2f %9.0f %8.1f %9.1f %8.2f %8.2f %9s\n",
-                r.net.c_str(), r.threads, r.act_ms, r.policy_mean_ms, r.update_s, r.update_cpu_s,
-                r.update_samples_per_s, r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
-                r.cpu_fraction_of_gemm, r.bit_identical_to_one_thread ? "yes" : "NO");
+    std::printf("%-5s %5s %7d %7.2f %7.2f %8.2f %9.2f %9.0f %8.1f %9.1f %8.2f %8.2f %9s\n",
+                r.net.c_str(), r.precision.c_str(), r.threads, r.act_ms, r.policy_mean_ms,
+                r.update_s, r.update_cpu_s, r.update_samples_per_s, r.update_gflops, r.gemm_gflops,
+                r.fraction_of_gemm, r.cpu_fraction_of_gemm,
+                r.bit_identical_to_one_thread ? "yes" : "NO");
   std::printf(
-      "act: one rollout step (actor + critic + sampling); mean: actor mean only; fraction: update "
-      "GF/s over gemm GF/s (wall time); cpu frac: the same by process CPU time, which other load "
+      "prec: the update's products (bf16: bfloat16 inputs, float32 accumulation; rollout "
+      "inference is float32 in both); act: one rollout step (actor + critic + sampling); mean: "
+      "actor mean only; fraction: update GF/s over the float32 gemm GF/s (wall time); cpu frac: "
+      "the same by process CPU time, which other load "
       "on the machine does not inflate\n");
 }
 
@@ -144,14 +153,16 @@ void PrintJson(const std::vector<NetResult>& results) {
   for (size_t i = 0; i < results.size(); ++i) {
     const NetResult& r = results[i];
     std::printf(
-        "%s{\"net\": \"%s\", \"threads\": %d, \"act_ms\": %.4f, \"policy_mean_ms\": %.4f, "
+        "%s{\"net\": \"%s\", \"precision\": \"%s\", \"threads\": %d, \"act_ms\": %.4f, "
+        "\"policy_mean_ms\": %.4f, "
         "\"update_s\": %.4f, \"update_cpu_s\": %.4f, \"update_samples_per_s\": %.1f, "
         "\"update_gflops\": %.2f, "
         "\"gemm_gflops\": %.2f, \"fraction_of_gemm\": %.4f, \"cpu_fraction_of_gemm\": %.4f, "
         "\"bit_identical_to_one_thread\": %s}",
-        i ? ", " : "", r.net.c_str(), r.threads, r.act_ms, r.policy_mean_ms, r.update_s,
-        r.update_cpu_s, r.update_samples_per_s, r.update_gflops, r.gemm_gflops, r.fraction_of_gemm,
-        r.cpu_fraction_of_gemm, r.bit_identical_to_one_thread ? "true" : "false");
+        i ? ", " : "", r.net.c_str(), r.precision.c_str(), r.threads, r.act_ms, r.policy_mean_ms,
+        r.update_s, r.update_cpu_s, r.update_samples_per_s, r.update_gflops, r.gemm_gflops,
+        r.fraction_of_gemm, r.cpu_fraction_of_gemm,
+        r.bit_identical_to_one_thread ? "true" : "false");
   }
   std::printf("]}\n");
 }
@@ -163,17 +174,20 @@ int RunNnBench(const NnBenchOptions& options) {
   std::vector<NetResult> results;
   const std::vector<std::pair<std::string, std::vector<int>>> nets = {{"big", {512, 256, 128}},
                                                                       {"small", {128, 64, 32}}};
-  for (const auto& [name, hidden] : nets) {
-    std::vector<float> one_thread_params, params;
-    results.push_back(MeasureNet(name, hidden, 1, options.threads, one_thread_params));
-    if (options.threads > 1) {
-      NetResult r = MeasureNet(name, hidden, options.threads, options.threads, params);
-      r.bit_identical_to_one_thread =
-          params.size() == one_thread_params.size() &&
-          std::memcmp(params.data(), one_thread_params.data(), params.size() * sizeof(float)) == 0;
-      results.push_back(r);
+  std::vector<std::string> precisions = {"fp32"};
+  if (rl::bf16::CpuSupported()) precisions.push_back("bf16");
+  for (const auto& [name, hidden] : nets)
+    for (const std::string& precision : precisions) {
+      std::vector<float> one_thread_params, params;
+      results.push_back(MeasureNet(name, hidden, precision, 1, options.threads, one_thread_params));
+      if (options.threads > 1) {
+        NetResult r = MeasureNet(name, hidden, precision, options.threads, options.threads, params);
+        r.bit_identical_to_one_thread = params.size() == one_thread_params.size() &&
+                                        std::memcmp(params.data(), one_thread_params.data(),
+                                                    params.size() * sizeof(float)) == 0;
+        results.push_back(r);
+      }
     }
-  }
   if (options.json) {
     PrintJson(results);
   } else {

@@ -6,7 +6,11 @@
 #include "bench/controller_bench.h"
 #include "bench/nn_bench.h"
 #include "bench/sim_bench.h"
+#include "bench/train_bench.h"
+#include "cli/config_options.h"
 #include "cli/validators.h"
+#include "core/config.h"
+#include "policy/train_expert_config.h"
 #include "sim/math_environment.h"
 #include "sim/robot_info.h"
 
@@ -67,6 +71,30 @@ void AddBenchCommand(CLI::App& app) {
   nn->add_flag("--json", nn_options->json, "Print JSON");
   nn->callback([nn_options] {
     if (const int status = bench::RunNnBench(*nn_options); status != 0) std::exit(status);
+  });
+
+  auto train_config = std::make_shared<ConfigOptions>();
+  auto train_options = std::make_shared<bench::TrainBenchOptions>();
+  CLI::App* train = bench->add_subcommand(
+      "train",
+      "Training iteration phase by phase (physics, contact geometry, observations, rewards, "
+      "resets, inference, GAE, forward, backward, optimizer) for a train-expert config");
+  AddConfigOptions(*train, *train_config);
+  train->add_option("--iterations", train_options->iterations, "Timed iterations")
+      ->check(CLI::Range(1, 100000));
+  train->add_option("--warmup", train_options->warmup_iterations, "Untimed iterations first")
+      ->check(CLI::Range(0, 100000));
+  train->add_option("--threads", train_options->threads, "Threads")->check(CLI::Range(1, 256));
+  train->add_flag("--json", train_options->json, "Print JSON");
+  train->callback([train_config, train_options] {
+    const auto config =
+        config::Load<policy::TrainExpertConfig>(MakeLoadRequest(*train_config, "train_expert"));
+    if (train_config->print_config) {
+      std::cout << config::ToYaml(config);
+      return;
+    }
+    if (const int status = bench::RunTrainBench(config, *train_options); status != 0)
+      std::exit(status);
   });
 
   auto controller_options = std::make_shared<bench::ControllerBenchOptions>();

@@ -13,6 +13,7 @@ add_library(mtac_core STATIC output_lock.cc
   rng.cc
   rng_io.cc
   sha256.cc
+  phase_profile.cc
   thread_pool.cc
   ${MTAC_GENERATED_DIR}/version_info.cc)
 add_dependencies(mtac_core mtac_version_info)

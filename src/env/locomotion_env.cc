@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "core/phase_profile.h"
 #include "env/terrain_curriculum.h"
 
 namespace mtac::env {
@@ -233,6 +234,7 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
 
 void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) {
   const int num_envs = config_.num_envs;
+  PhaseLaps laps(profile_);
   double action_d[64];
   for (int i = 0; i < num_envs; ++i) {
     if (!batch_.active(i)) continue;
@@ -247,7 +249,9 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     }
     batch_.SetAction(i, action_d);
   }
+  laps.Lap(Phase::kCollectionOther);
   batch_.Step();
+  laps.Lap(Phase::kPhysics);
   ++global_step_;
   const bool push = config_.domain_rand.push_robots && global_step_ % push_interval_steps_ == 0;
   const TerminationConfig& tc = config_.termination;
@@ -288,10 +292,13 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
       out.time_outs[i] = 0;
       ++stats_.num_episodes;
       ++stats_.num_terminations;
+      laps.Lap(Phase::kRewards);
       ResetRobot(i, /*first=*/false, /*fell=*/true);
+      laps.Lap(Phase::kResets);
       WriteObservation(i,
                        std::span<float>(observations_)
                            .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
+      laps.Lap(Phase::kObservations);
       continue;
     }
     // Contacts.
@@ -355,6 +362,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     const bool done = terminated || time_out;
     out.dones[i] = done;
     out.time_outs[i] = time_out && !terminated;
+    laps.Lap(Phase::kRewards);
     if (done) {
       ++stats_.num_episodes;
       stats_.num_terminations += terminated;
@@ -372,11 +380,14 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
                                                      config_.domain_rand.max_push_vel_xy_mps),
                                        r.rng.Uniform(-config_.domain_rand.max_push_vel_xy_mps,
                                                      config_.domain_rand.max_push_vel_xy_mps));
+    laps.Lap(Phase::kResets);
     WriteObservation(i,
                      std::span<float>(observations_)
                          .subspan(static_cast<size_t>(i) * observation_size_, observation_size_));
+    laps.Lap(Phase::kObservations);
   }
   std::copy(observations_.begin(), observations_.end(), out.observations.begin());
+  laps.Lap(Phase::kCollectionOther);
 }
 
 EnvStatistics LocomotionEnv::TakeStatistics() {

@@ -109,6 +109,12 @@ class LocomotionEnv final : public VecEnv {
   // Torques (N m, DOF order) the PD law applies at the end of the last step.
   std::span<const double> torques(int i) const { return robots_[i].torque_Nm; }
 
+  // Times Step()'s phases into `profile` (core/phase_profile.h) from now on; null stops timing.
+  void set_phase_profile(PhaseProfile* profile) {
+    profile_ = profile;
+    batch_.set_phase_profile(profile);
+  }
+
   static constexpr int kEnvStateLayoutVersion = 2;
 
  private:
@@ -160,6 +166,7 @@ class LocomotionEnv final : public VecEnv {
   std::vector<float> observations_;     // (num_envs x observation_size)
   std::vector<double> height_scratch_;  // (num height points)
   EnvStatistics stats_;
+  PhaseProfile* profile_ = nullptr;
 };
 
 }  // namespace mtac::env

@@ -9,7 +9,9 @@ add_library(mtac_rl STATIC
   gae.cc
   gaussian.cc
   gemm_rate.cc
+  bf16_gemm.cc
   mlp.cc
+  mlp_bf16.cc
   on_policy_runner.cc
   ppo.cc
   ppo_loss.cc

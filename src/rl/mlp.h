@@ -20,6 +20,8 @@
 
 namespace mtac::rl {
 
+class MlpBf16Workspace;  // rl/mlp_bf16.h
+
 struct MlpShape {
   int input_size = 0;
   std::vector<int> hidden_sizes;  // one entry per hidden layer
@@ -84,6 +86,14 @@ class Mlp {
   // input. d_output is (rows x output_size). The input gradient is never formed.
   void Backward(const float* params, ConstMatrixMap input, ConstMatrixMap d_output,
                 MlpWorkspace& workspace, float* grads) const;
+
+  // The same two passes with bf16 matrix products (float32 accumulation, rl/bf16_gemm.h) on the
+  // weights last packed into `bf16` (MlpBf16Workspace::PackWeights); biases, activations and the
+  // gradient buffer stay float32 (rl/mlp_bf16.cc).
+  void ForwardBf16(const float* params, ConstMatrixMap input, MlpWorkspace& workspace,
+                   MlpBf16Workspace& bf16) const;
+  void BackwardBf16(const float* params, ConstMatrixMap input, ConstMatrixMap d_output,
+                    MlpWorkspace& workspace, MlpBf16Workspace& bf16, float* grads) const;
 
  private:
   MlpShape shape_;

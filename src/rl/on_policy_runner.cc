@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "core/phase_profile.h"
+
 namespace mtac::rl {
 
 namespace {
@@ -25,10 +27,13 @@ void OnPolicyRunner::Collect() {
   const int obs_size = storage.observation_size();
   const size_t obs_count = static_cast<size_t>(num_envs) * obs_size;
   const size_t act_count = static_cast<size_t>(num_envs) * storage.action_size();
+  PhaseLaps laps(profile_);
   env_.GetObservations({storage.observation(0), obs_count});
   for (int t = 0; t < storage.num_steps(); ++t) {
     const int64_t row0 = static_cast<int64_t>(t) * num_envs;
+    laps.Lap(Phase::kCollectionOther);
     ppo_.Act(t);
+    laps.Lap(Phase::kPolicyInference);
     float* next_obs = t + 1 < storage.num_steps() ? storage.observation(row0 + num_envs)
                                                   : storage.last_observations.data();
     env::StepOutput out{{next_obs, obs_count},
@@ -36,9 +41,11 @@ void OnPolicyRunner::Collect() {
                         {storage.dones.data() + row0, static_cast<size_t>(num_envs)},
                         {time_outs_.data(), time_outs_.size()}};
     env_.Step({storage.action(row0), act_count}, out);
+    laps = PhaseLaps(profile_);  // the environment timed its own step
     episode_stats_.Record(storage.rewards.data() + row0, storage.dones.data() + row0);
     ppo_.ProcessTimeOuts(t, time_outs_.data());
   }
+  laps.Lap(Phase::kCollectionOther);
 }
 
 IterationStats OnPolicyRunner::RunIteration() {
@@ -48,6 +55,7 @@ IterationStats OnPolicyRunner::RunIteration() {
   stats.collection_time_s = SecondsSince(collection_start);
   const auto learning_start = std::chrono::steady_clock::now();
   ppo_.ComputeReturns();
+  if (profile_) profile_->wall(Phase::kReturns) += SecondsSince(learning_start);
   stats.update = ppo_.Update();
   stats.learning_time_s = SecondsSince(learning_start);
   stats.iteration = ++iteration_;
@@ -57,7 +65,13 @@ IterationStats OnPolicyRunner::RunIteration() {
   stats.mean_action_std = ppo_.model().mean_action_std();
   stats.steps_per_s = static_cast<double>(ppo_.storage().num_transitions()) /
                       (stats.collection_time_s + stats.learning_time_s);
+  if (profile_) ++profile_->iterations;
   return stats;
+}
+
+void OnPolicyRunner::set_phase_profile(PhaseProfile* profile) {
+  profile_ = profile;
+  ppo_.set_phase_profile(profile);
 }
 
 }  // namespace mtac::rl

@@ -41,6 +41,9 @@ class OnPolicyRunner {
   const Ppo& ppo() const { return ppo_; }
   env::VecEnv& env() { return env_; }
   EpisodeStats& episode_stats() { return episode_stats_; }
+  // Times collection and learning phase by phase into `profile` (core/phase_profile.h) from now
+  // on; the environment times its own step (LocomotionEnv::set_phase_profile). Null stops it.
+  void set_phase_profile(PhaseProfile* profile);
 
  private:
   // Fills the rollout storage from the environment.
@@ -51,6 +54,7 @@ class OnPolicyRunner {
   EpisodeStats episode_stats_;
   std::vector<uint8_t> time_outs_;  // (num_envs) of the current step
   int64_t iteration_ = 0;
+  PhaseProfile* profile_ = nullptr;
 };
 
 }  // namespace mtac::rl

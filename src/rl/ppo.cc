@@ -4,6 +4,8 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/phase_profile.h"
+#include "rl/bf16_gemm.h"
 #include "rl/gae.h"
 #include "rl/gaussian.h"
 #include "rl/ppo_loss.h"
@@ -47,8 +49,13 @@ Ppo::Ppo(const PpoConfig& config, int num_envs, int observation_size, int action
   model_.Initialize(actor_rng, critic_rng, config.init_noise_std);
   const int rows =
       std::max(ShardRows(config, num_envs), std::min<int>(config.gradient_chunk_rows, minibatch));
+  const bool bf16 = config.numerics.precision == "bf16";
+  ThrowUnless(!bf16 || bf16::CpuSupported(),
+              "ppo.numerics.precision: bf16 needs a CPU with AVX512_BF16, which this one lacks; "
+              "use fp32");
   for (int s = 0; s < config.num_work_shards; ++s)
-    shards_.push_back(std::make_unique<PpoShard>(model_, rows, MakeRng(seed, "action_noise", s)));
+    shards_.push_back(
+        std::make_unique<PpoShard>(model_, rows, MakeRng(seed, "action_noise", s), bf16));
   permutation_.resize(static_cast<size_t>(minibatch) * config.num_mini_batches);
 }
 
@@ -106,6 +113,11 @@ LossSums Ppo::ReduceShardResults() {
   return sums;
 }
 
+void Ppo::set_phase_profile(PhaseProfile* profile) {
+  profile_ = profile;
+  for (auto& shard : shards_) shard->set_timing(profile != nullptr);
+}
+
 MinibatchLoss Ppo::ComputeMinibatchGradient(const int64_t* indices, int minibatch_size) {
   pool_.ParallelFor(num_shards(), [&](int s) {
     int64_t first, count;
@@ -113,6 +125,16 @@ MinibatchLoss Ppo::ComputeMinibatchGradient(const int64_t* indices, int minibatc
     shards_[s]->AccumulateMinibatchGradient(model_, storage_, config_, indices + first,
                                             static_cast<int>(count), minibatch_size);
   });
+  if (profile_) {
+    for (auto& shard : shards_) {
+      ShardTimes& t = shard->times();
+      profile_->thread(Phase::kGradientThreads) += t.total_s;
+      profile_->thread(Phase::kForward) += t.forward_s;
+      profile_->thread(Phase::kLoss) += t.loss_s;
+      profile_->thread(Phase::kBackward) += t.backward_s;
+      t = ShardTimes{};
+    }
+  }
   const LossSums sums = ReduceShardResults();
   // Entropy bonus -entropy_coef * H, H = sum_j (1/2 + ln(2 pi)/2 + ln std_j) for every sample:
   // d/d std_j = -entropy_coef / std_j.
@@ -143,14 +165,17 @@ UpdateStats Ppo::Update(const MinibatchGradient& minibatch_gradient, std::span<f
     std::swap(permutation_[i], permutation_[permutation_rng_.UniformInt(0, i)]);
 
   UpdateStats stats;
+  PhaseLaps laps(profile_);
   for (int epoch = 0; epoch < config_.num_learning_epochs; ++epoch) {
     for (int m = 0; m < config_.num_mini_batches; ++m) {
       const int64_t* indices = permutation_.data() + static_cast<int64_t>(m) * minibatch;
       const MinibatchLoss loss = minibatch_gradient(indices, minibatch);
+      laps.Lap(Phase::kGradient);
       if (config_.schedule == "adaptive")
         learning_rate_ = AdaptLearningRate(learning_rate_, loss.kl, config_.desired_kl);
       ClipGradientNorm(gradient.data(), gradient.size(), config_.max_grad_norm);
       optimizer_.Step(model_.params(), gradient.data(), learning_rate_);
+      laps.Lap(Phase::kOptimizer);
 
       stats.mean_surrogate_loss += loss.surrogate;
       stats.mean_value_loss += loss.value;

@@ -19,6 +19,10 @@
 #include "rl/ppo_shard.h"
 #include "rl/rollout_storage.h"
 
+namespace mtac {
+struct PhaseProfile;
+}
+
 namespace mtac::rl {
 
 // Means over all gradient steps of one Update().
@@ -94,6 +98,8 @@ class Ppo {
   Rng& action_noise_rng(int shard) { return shards_[shard]->action_noise_rng(); }
   const Rng& action_noise_rng(int shard) const { return shards_[shard]->action_noise_rng(); }
   int num_threads() const { return pool_.num_threads(); }
+  // Times the update's phases into `profile` (core/phase_profile.h) from now on; null stops it.
+  void set_phase_profile(PhaseProfile* profile);
 
  private:
   // Rows [first, first + count) of shard `shard` when `total` rows are split into shards.
@@ -112,6 +118,7 @@ class Ppo {
   ThreadPool pool_;
   AlignedFloats gradient_;            // summed gradient, flat parameter layout
   std::vector<int64_t> permutation_;  // (num_mini_batches * minibatch_size)
+  PhaseProfile* profile_ = nullptr;
 };
 
 // ActorCriticShape from the config's network settings and the environment's sizes.

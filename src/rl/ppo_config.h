@@ -37,6 +37,18 @@ struct PpoConfig {
   // summed in shard order; a shard processes its rows in chunks of gradient_chunk_rows.
   int num_work_shards = 2;
   int gradient_chunk_rows = 1024;
+  // Arithmetic of the update's matrix products (docs/learning.md, "Precision"): "fp32", or
+  // "bf16" (bfloat16 inputs and weights, float32 accumulation, float32 master weights, Adam
+  // state, losses and collection-time inference; needs a CPU with AVX512_BF16). A section so
+  // that the key is written out only when changed and older policies stay up to date.
+  struct Numerics {
+    std::string precision = "fp32";
+    template <class V>
+    void Visit(V& v) {
+      v("precision", precision, config::Check::OneOf({"fp32", "bf16"}));
+    }
+    bool operator==(const Numerics&) const = default;
+  } numerics;
 
   template <class V>
   void Visit(V& v) {
@@ -60,6 +72,7 @@ struct PpoConfig {
     v("activation", activation, Check::OneOf({"elu", "relu", "tanh", "identity"}));
     v("num_work_shards", num_work_shards, Check::Range(1, 64));
     v("gradient_chunk_rows", gradient_chunk_rows, Check::Range(1, 65536));
+    v("numerics", numerics, Check::OmittedAtDefault());  // added 2026-12-17
   }
 
   // What the learner would allocate for `num_envs` robots, checked before it is built: "" when

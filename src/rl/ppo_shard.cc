@@ -4,14 +4,16 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/phase_profile.h"
 #include "rl/gaussian.h"
 #include "rl/ppo_loss.h"
 
 namespace mtac::rl {
 
-PpoShard::PpoShard(const ActorCritic& model, int max_rows, Rng action_noise_rng)
+PpoShard::PpoShard(const ActorCritic& model, int max_rows, Rng action_noise_rng, bool bf16)
     : actor_workspace_(model.actor().shape(), max_rows),
       critic_workspace_(model.critic().shape(), max_rows),
+      bf16_(bf16),
       observations_(static_cast<size_t>(max_rows) * model.shape().observation_size),
       d_mean_(static_cast<size_t>(max_rows) * model.action_size()),
       d_value_(max_rows),
@@ -77,8 +79,13 @@ void PpoShard::ComputeActionMeans(const ActorCritic& model, const float* observa
 void PpoShard::AccumulateMinibatchGradient(const ActorCritic& model, const RolloutStorage& storage,
                                            const PpoConfig& config, const int64_t* indices,
                                            int count, int minibatch_size) {
+  const ScopedThreadTime timer(timing_ ? &times_.total_s : nullptr);
   std::fill(gradient_.begin(), gradient_.end(), 0.0f);
   std::fill(d_std_.begin(), d_std_.end(), 0.0);
+  if (bf16_) {  // the parameters changed since the last minibatch
+    actor_bf16_.PackWeights(model.actor(), model.params());
+    critic_bf16_.PackWeights(model.critic(), model.params());
+  }
   loss_sums_ = {};
   gaussian_.Set(model.action_std(), storage.action_std.data());
   for (int start = 0; start < count; start += max_rows_)
@@ -98,8 +105,21 @@ void PpoShard::AccumulateChunk(const ActorCritic& model, const RolloutStorage& s
     std::memcpy(observations_.data() + static_cast<size_t>(r) * obs_size,
                 storage.observation(indices[r]), sizeof(float) * obs_size);
   const ConstMatrixMap obs(observations_.data(), rows, obs_size);
-  model.actor().Forward(model.params(), obs, actor_workspace_);
-  model.critic().Forward(model.params(), obs, critic_workspace_);
+  auto lap = timing_ ? PhaseClock::now() : PhaseClock::time_point{};
+  const auto add_lap = [&](double& slot) {
+    if (!timing_) return;
+    const auto now = PhaseClock::now();
+    slot += SecondsBetween(lap, now);
+    lap = now;
+  };
+  if (bf16_) {
+    model.actor().ForwardBf16(model.params(), obs, actor_workspace_, actor_bf16_);
+    model.critic().ForwardBf16(model.params(), obs, critic_workspace_, critic_bf16_);
+  } else {
+    model.actor().Forward(model.params(), obs, actor_workspace_);
+    model.critic().Forward(model.params(), obs, critic_workspace_);
+  }
+  add_lap(times_.forward_s);
   // 2. Per-sample loss terms and their derivatives with respect to mean, std and value.
   const GaussianBatchTerms& gaussian = gaussian_;
   const double weight = 1.0 / minibatch_size;
@@ -124,11 +144,20 @@ void PpoShard::AccumulateChunk(const ActorCritic& model, const RolloutStorage& s
                                 d_std_.data());
     d_value_[r] = static_cast<float>(weight * config.value_loss_coef * value_term.derivative);
   }
+  add_lap(times_.loss_s);
   // 3. Back-propagate into this shard's gradient buffer.
-  model.actor().Backward(model.params(), obs, ConstMatrixMap(d_mean_.data(), rows, act_size),
-                         actor_workspace_, gradient_.data());
-  model.critic().Backward(model.params(), obs, ConstMatrixMap(d_value_.data(), rows, 1),
-                          critic_workspace_, gradient_.data());
+  const ConstMatrixMap d_mean(d_mean_.data(), rows, act_size);
+  const ConstMatrixMap d_value(d_value_.data(), rows, 1);
+  if (bf16_) {
+    model.actor().BackwardBf16(model.params(), obs, d_mean, actor_workspace_, actor_bf16_,
+                               gradient_.data());
+    model.critic().BackwardBf16(model.params(), obs, d_value, critic_workspace_, critic_bf16_,
+                                gradient_.data());
+  } else {
+    model.actor().Backward(model.params(), obs, d_mean, actor_workspace_, gradient_.data());
+    model.critic().Backward(model.params(), obs, d_value, critic_workspace_, gradient_.data());
+  }
+  add_lap(times_.backward_s);
 }
 
 }  // namespace mtac::rl

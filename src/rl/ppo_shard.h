@@ -10,6 +10,7 @@
 #include "rl/actor_critic.h"
 #include "rl/gaussian.h"
 #include "rl/mlp.h"
+#include "rl/mlp_bf16.h"
 #include "rl/ppo_config.h"
 #include "rl/rollout_storage.h"
 
@@ -27,9 +28,19 @@ struct LossSums {
   }
 };
 
+// Thread time of a shard's gradient work, while timing is on (core/phase_profile.h).
+struct ShardTimes {
+  double total_s = 0.0;
+  double forward_s = 0.0;
+  double loss_s = 0.0;
+  double backward_s = 0.0;
+};
+
 class PpoShard {
  public:
-  PpoShard(const ActorCritic& model, int max_rows, Rng action_noise_rng);
+  // With `bf16`, the update's products run in bf16 (PpoConfig::numerics); collection and
+  // inference stay float32.
+  PpoShard(const ActorCritic& model, int max_rows, Rng action_noise_rng, bool bf16 = false);
 
   // Collection for rows [first_row, first_row + count) of step `step`: action means from the
   // actor, actions a = mean + std * N(0, 1), their log-probabilities and critic values, written
@@ -52,6 +63,10 @@ class PpoShard {
                                    const PpoConfig& config, const int64_t* indices, int count,
                                    int minibatch_size);
 
+  // Times AccumulateMinibatchGradient into times() from now on (or no longer).
+  void set_timing(bool on) { timing_ = on; }
+  ShardTimes& times() { return times_; }
+
   const float* gradient() const { return gradient_.data(); }
   const LossSums& loss_sums() const { return loss_sums_; }
   Rng& action_noise_rng() { return action_noise_rng_; }
@@ -64,6 +79,9 @@ class PpoShard {
 
   MlpWorkspace actor_workspace_;
   MlpWorkspace critic_workspace_;
+  bool bf16_ = false;
+  MlpBf16Workspace actor_bf16_;
+  MlpBf16Workspace critic_bf16_;
   AlignedFloats observations_;  // (max_rows x observation_size) gathered minibatch rows
   AlignedFloats d_mean_;        // (max_rows x action_size) d loss / d action mean
   AlignedFloats d_value_;       // (max_rows x 1) d loss / d value
@@ -73,6 +91,8 @@ class PpoShard {
   GaussianBatchTerms gaussian_;  // std constants of the current minibatch
   Rng action_noise_rng_;
   int max_rows_ = 0;
+  bool timing_ = false;
+  ShardTimes times_;
 };
 
 }  // namespace mtac::rl

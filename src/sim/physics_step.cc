@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/phase_profile.h"
+
 namespace mtac::sim {
 namespace {
 
@@ -154,7 +156,11 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
                   StepScratch& s, RobotData& data) {
   for (auto& f : data.body_contact_force_G) f.setZero();
   for (auto& f : data.foot_contact_force_G) f.setZero();
-  const int m = FindTouchingPoints(model, surface, s, data);
+  int m = 0;
+  {
+    const ScopedThreadTime timer(s.contact_geometry_s);
+    m = FindTouchingPoints(model, surface, s, data);
+  }
   data.num_touching_points = m;
   s.udot = s.udot_free;
   if (m == 0) {

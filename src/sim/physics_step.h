@@ -36,6 +36,9 @@ struct StepScratch {
   std::array<Vec3, kMaxContactPoints> station_B{};  // contact points on bodies
   ContactProblem problem;
   ContactVector F;
+  // When not null, the seconds spent finding the touching points (terrain queries) are added
+  // here (the owning worker's slot; core/phase_profile.h).
+  double* contact_geometry_s = nullptr;
 };
 
 StepScratch MakeStepScratch(const RobotModel& model);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/phase_profile.h"
 #include "sim/physics_step.h"
 
 namespace mtac::sim {
@@ -12,6 +13,8 @@ struct RobotBatch::Worker {
   std::vector<std::unique_ptr<SimbodyInstance>> instances;  // one per added mass in use
   std::vector<SimbodyInstance*> robot_instance;             // per robot of this chunk
   StepScratch scratch;
+  double physics_s = 0.0;  // thread time, while a profile is attached
+  double contact_geometry_s = 0.0;
 };
 
 RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::Heightfield* field,
@@ -55,10 +58,27 @@ void RobotBatch::SetAction(int robot, const double* action) {
 
 void RobotBatch::Step() { StepPhysics(model_->config.decimation); }
 
+void RobotBatch::set_phase_profile(PhaseProfile* profile) {
+  profile_ = profile;
+  for (auto& worker : workers_)
+    worker->scratch.contact_geometry_s = profile ? &worker->contact_geometry_s : nullptr;
+}
+
 void RobotBatch::StepPhysics(int num_steps) {
+  RunPhysics(num_steps);
+  if (!profile_) return;
+  for (auto& worker : workers_) {
+    profile_->thread(Phase::kPhysicsThreads) += worker->physics_s;
+    profile_->thread(Phase::kContactGeometry) += worker->contact_geometry_s;
+    worker->physics_s = worker->contact_geometry_s = 0.0;
+  }
+}
+
+void RobotBatch::RunPhysics(int num_steps) {
   if (num_active_ == num_robots()) {
     auto job = [&](int w) {
       Worker& worker = *workers_[w];
+      const ScopedThreadTime timer(profile_ ? &worker.physics_s : nullptr);
       for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
         SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
         for (int k = 0; k < num_steps; ++k)
@@ -82,6 +102,7 @@ void RobotBatch::StepPhysics(int num_steps) {
   const int threads = pool_.num_threads();
   auto job = [&](int w) {
     Worker& worker = *workers_[w];
+    const ScopedThreadTime timer(profile_ ? &worker.physics_s : nullptr);
     for (long a = m * w / threads; a < m * (w + 1) / threads; ++a) {
       RobotData& d = data_[active_list_[a]];
       SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);  // exists: found only

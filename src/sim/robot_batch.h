@@ -19,6 +19,10 @@
 #include "sim/robot_model.h"
 #include "terrain/heightfield.h"
 
+namespace mtac {
+struct PhaseProfile;
+}
+
 namespace mtac::sim {
 
 struct SimbodyInstance;
@@ -66,12 +70,19 @@ class RobotBatch {
   // Sets (not adds) the base's horizontal world velocity, as legged_gym's pushes do.
   void SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_mps);
 
+  // Adds the physics section's thread time and its contact geometry to `profile` (thread_s,
+  // core/phase_profile.h) from now on; null stops timing.
+  void set_phase_profile(PhaseProfile* profile);
+  // The batch's threads, for per-robot work of the environment around the physics.
+  ThreadPool& pool() { return pool_; }
+
   // Bytes of per-robot data plus this robot's share of the per-thread Systems and scratch.
   size_t ApproxBytesPerRobot() const;
 
  private:
   struct Worker;
   SimbodyInstance& InstanceFor(Worker& worker, double added_mass_kg);
+  void RunPhysics(int num_steps);  // StepPhysics without the profile's bookkeeping
 
   std::shared_ptr<const RobotModel> model_;
   std::unique_ptr<const TerrainSurface> surface_;
@@ -82,6 +93,7 @@ class RobotBatch {
   int num_active_ = 0;
   std::vector<int> active_list_;  // scratch: the active robots, rebuilt by StepPhysics
   bool instances_ready_ = false;  // every worker has an instance for every added mass in use
+  PhaseProfile* profile_ = nullptr;
   ThreadPool pool_;
 };
 

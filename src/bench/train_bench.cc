@@ -1,0 +1,120 @@
+#include "bench/train_bench.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/phase_profile.h"
+#include "env/locomotion_env.h"
+#include "rl/on_policy_runner.h"
+#include "sim/robot_model.h"
+#include "terrain/terrain_file.h"
+
+namespace mtac::bench {
+namespace {
+
+struct Row {
+  std::string name;
+  double ms = 0.0;     // per iteration (wall, or a share of its section's wall time)
+  double share = 0.0;  // of the iteration's wall time
+  int depth = 0;       // 0: total, 1: top-level phase, 2: inside a parallel section
+};
+
+// Wall-time rows of the top-level phases, and the phases inside a parallel section apportioned
+// by their share of the section's thread time.
+std::vector<Row> Rows(const PhaseProfile& p, double iteration_s) {
+  const double n = p.iterations;
+  const auto wall = [&](Phase phase) { return 1e3 * p.wall(phase) / n; };
+  const auto inside = [&](Phase parent, Phase threads, Phase phase) {
+    const double t = p.thread(threads);
+    return t > 0.0 ? wall(parent) * p.thread(phase) / t : 0.0;
+  };
+  std::vector<Row> rows;
+  const auto add = [&](const std::string& name, double ms, int depth) {
+    rows.push_back({name, ms, ms / (1e3 * iteration_s), depth});
+  };
+  const Phase collection[] = {Phase::kPolicyInference, Phase::kPhysics,
+                              Phase::kRewards,         Phase::kResets,
+                              Phase::kObservations,    Phase::kCollectionOther};
+  const Phase learning[] = {Phase::kReturns, Phase::kGradient, Phase::kOptimizer};
+  double collection_ms = 0.0, learning_ms = 0.0;
+  for (Phase phase : collection) collection_ms += wall(phase);
+  for (Phase phase : learning) learning_ms += wall(phase);
+  add("iteration", 1e3 * iteration_s, 0);
+  add("collection", collection_ms, 0);
+  for (Phase phase : collection) {
+    add(std::string(PhaseName(phase)), wall(phase), 1);
+    if (phase == Phase::kPhysics)
+      add(std::string(PhaseName(Phase::kContactGeometry)),
+          inside(Phase::kPhysics, Phase::kPhysicsThreads, Phase::kContactGeometry), 2);
+  }
+  add("learning", learning_ms, 0);
+  for (Phase phase : learning) {
+    add(std::string(PhaseName(phase)), wall(phase), 1);
+    if (phase == Phase::kGradient)
+      for (Phase part : {Phase::kForward, Phase::kLoss, Phase::kBackward})
+        add(std::string(PhaseName(part)), inside(Phase::kGradient, Phase::kGradientThreads, part),
+            2);
+  }
+  return rows;
+}
+
+}  // namespace
+
+int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptions& options) {
+  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
+  std::shared_ptr<const terrain::TerrainMap> terrain;
+  if (config.env.terrain.file != "plane")
+    terrain = std::make_shared<const terrain::TerrainMap>(
+        terrain::ReadTerrainFile(config.env.terrain.file));
+  env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.threads);
+  rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.threads);
+  for (int i = 0; i < options.warmup_iterations; ++i) {
+    environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
+    runner.RunIteration();
+  }
+  PhaseProfile profile;
+  environment.set_phase_profile(&profile);
+  runner.set_phase_profile(&profile);
+  double iteration_s = 0.0;
+  for (int i = 0; i < options.iterations; ++i) {
+    environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
+    const rl::IterationStats stats = runner.RunIteration();
+    iteration_s += stats.collection_time_s + stats.learning_time_s;
+  }
+  environment.set_phase_profile(nullptr);
+  runner.set_phase_profile(nullptr);
+  iteration_s /= options.iterations;
+  const double transitions = static_cast<double>(runner.ppo().storage().num_transitions());
+  const std::vector<Row> rows = Rows(profile, iteration_s);
+  if (options.json) {
+    std::printf("{\"name\": \"%s\", \"num_envs\": %d, \"threads\": %d, \"iterations\": %d, ",
+                config.name.c_str(), config.env.num_envs, options.threads, options.iterations);
+    std::printf("\"steps_per_s\": %.1f, \"phases_ms\": {", transitions / iteration_s);
+    for (size_t i = 0; i < rows.size(); ++i)
+      std::printf("%s\"%s\": %.3f", i ? ", " : "", rows[i].name.c_str(), rows[i].ms);
+    std::printf("}}\n");
+    return 0;
+  }
+  std::printf("%s: %d robots x %d steps, %d threads, %d timed iterations after %d warm-up\n",
+              config.name.c_str(), config.env.num_envs, config.ppo.num_steps_per_env,
+              options.threads, options.iterations, options.warmup_iterations);
+  std::printf("%.0f policy steps/s\n\n| phase | ms / iteration | share |\n|---|---|---|\n",
+              transitions / iteration_s);
+  for (const Row& r : rows) {
+    const char* indent = r.depth == 2   ? "&nbsp;&nbsp;&nbsp;&nbsp;"
+                         : r.depth == 1 ? "&nbsp;&nbsp;"
+                                        : "";
+    const char* bold = r.depth == 0 ? "**" : "";
+    std::printf("| %s%s%s%s | %.1f | %.1f %% |\n", indent, bold, r.name.c_str(), bold, r.ms,
+                100.0 * r.share);
+  }
+  std::printf(
+      "\nPhases inside parallel sections (indented twice) are apportioned by their share of the "
+      "section's thread time.\n");
+  return 0;
+}
+
+}  // namespace mtac::bench
