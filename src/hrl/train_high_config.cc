@@ -16,6 +16,10 @@ std::string TrainHighConfig::Validate() const {
                           "episodes.num_envs_per_terrain * (number of terrain files)");
       !budget.empty())
     return budget;
+  if (ppo.numerics.precision != "fp32" && controller.selector == "categorical")
+    return "ppo.numerics.precision: " + ppo.numerics.precision +
+           " is not implemented for controller.selector categorical (its update has its own "
+           "products); use fp32";
   return controller.Validate();
 }
 

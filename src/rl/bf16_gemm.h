@@ -1,6 +1,6 @@
 #pragma once
 // Matrix products with bfloat16 inputs and float32 accumulation (AVX512_BF16's vdpbf16ps), for
-// the learner's `ppo.precision: bf16` (docs/learning.md, "Precision").
+// the learner's `ppo.numerics.precision: bf16` (docs/rl.md, "Precision").
 //
 // vdpbf16ps multiplies pairs of bf16 values along the reduction dimension k and adds both
 // products to a float32 lane, so the operands are stored as "pairs": one uint32 holds two bf16

@@ -37,7 +37,7 @@ struct PpoConfig {
   // summed in shard order; a shard processes its rows in chunks of gradient_chunk_rows.
   int num_work_shards = 2;
   int gradient_chunk_rows = 1024;
-  // Arithmetic of the update's matrix products (docs/learning.md, "Precision"): "fp32", or
+  // Arithmetic of the update's matrix products (docs/rl.md, "Precision"): "fp32", or
   // "bf16" (bfloat16 inputs and weights, float32 accumulation, float32 master weights, Adam
   // state, losses and collection-time inference; needs a CPU with AVX512_BF16). A section so
   // that the key is written out only when changed and older policies stay up to date.

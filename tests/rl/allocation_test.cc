@@ -5,7 +5,10 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
+#include "rl/bf16_gemm.h"
 #include "rl/on_policy_runner.h"
 #include "rl/tasks/point_mass_env.h"
 
@@ -51,20 +54,24 @@ TEST_CASE("A learning iteration allocates nothing after the first", "[allocation
   config.actor_hidden_dims = {64, 64};
   config.critic_hidden_dims = {64, 64};
   config.gradient_chunk_rows = 128;  // several chunks per shard
-  for (int threads : {1, 2}) {
-    PointMassEnv env(64, 2);
-    OnPolicyRunner runner(config, env, 2, threads);
-    runner.RunIteration();
-    long allocations = 0;
-    {
-      AllocationCounter counter;
+  std::vector<std::string> precisions = {"fp32"};
+  if (bf16::CpuSupported()) precisions.push_back("bf16");  // its packing buffers grow once
+  for (const std::string& precision : precisions)
+    for (int threads : {1, 2}) {
+      config.numerics.precision = precision;
+      PointMassEnv env(64, 2);
+      OnPolicyRunner runner(config, env, 2, threads);
       runner.RunIteration();
-      runner.RunIteration();
-      allocations = counter.count();
+      long allocations = 0;
+      {
+        AllocationCounter counter;
+        runner.RunIteration();
+        runner.RunIteration();
+        allocations = counter.count();
+      }
+      INFO("threads " << threads << ", precision " << precision);
+      CHECK(allocations == 0);
     }
-    INFO("threads " << threads);
-    CHECK(allocations == 0);
-  }
 }
 
 }  // namespace
