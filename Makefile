@@ -14,6 +14,7 @@ all: build
 
 deps:
 	@scripts/install_deps.sh
+	@scripts/install_web_deps.sh
 	@if [ -x scripts/build_simbody.sh ]; then scripts/build_simbody.sh; fi
 
 $(BUILD_DIR)/CMakeCache.txt:

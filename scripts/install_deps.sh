@@ -7,6 +7,9 @@
 # whatever the machine's libblas.so.3 alternative is (docs/building.md, "Math libraries").
 # OpenBLAS (libopenblas0-openmp) is installed only so that the test suite can check that claim:
 # installing it switches Debian's alternatives, which mtac must not notice.
+# Chromium renders the replay pages headless (`mtac view`, the report's filmstrips, their test);
+# three.js, which those pages embed, comes from the npm registry at the version pinned in
+# web/package-lock.json (scripts/install_web_deps.sh, run by `make deps` after this script).
 set -euo pipefail
 
 packages=(
@@ -22,7 +25,11 @@ packages=(
   libpng-dev
   nettle-dev
   gnuplot-nox
+  chromium
 )
+# Node.js and npm fetch three.js (scripts/install_web_deps.sh); a machine that has them from
+# elsewhere (NodeSource) keeps its own.
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -19,7 +19,7 @@ function(mtac_add_module_tests module)
                        PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(module core terrain sim env rl policy eval hrl report stages cli)
+foreach(module core terrain sim env rl policy eval hrl view report stages cli)
   if(TARGET mtac_${module})
     mtac_add_module_tests(${module} mtac_${module})
   endif()
@@ -27,6 +27,7 @@ endforeach()
 
 if(TARGET cli_tests)
   add_dependencies(cli_tests mtac)
+  target_link_libraries(cli_tests PRIVATE PNG::PNG)  # view_command_test reads screenshots
 endif()
 
 # The numbers do not depend on the machine's BLAS / LAPACK (docs/building.md, "Math libraries").

@@ -15,6 +15,7 @@
 #include "cli/train_expert_command.h"
 #include "cli/train_high_command.h"
 #include "cli/training_command.h"
+#include "cli/view_command.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/version.h"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   mtac::cli::AddEvaluateCommand(app);
   mtac::cli::AddReportCommand(app);
   mtac::cli::AddPlayCommand(app);
+  mtac::cli::AddViewCommand(app);
   mtac::cli::AddPlotTrainingCommand(app);
   mtac::cli::AddRobotInfoCommand(app);
   mtac::cli::AddMathEnvCommand(app);
