@@ -7,7 +7,9 @@
 // command and v_GB_B (base64 float32, frames x 3), expert (base64 int8), expert_names, terrain
 // (nx, ny, origin, cell, base64 float32 heights and int8 vertex shifts), course, title, outcome.
 // URL hash options (for tests and links): t=SECONDS (start there, paused),
-// camera=follow|side|track (track: from the side, moving along x with the robot).
+// camera=follow|side|track (track: from the side, moving along x with the robot);
+// filmstrip=K&from=T0&to=T1: K frames from T0 to T1 s side by side, tracked from the side, no
+// controls (the report's filmstrips, rendered by headless Chromium).
 
 const status = document.getElementById('status');
 const errors = document.getElementById('errors');
@@ -33,6 +35,8 @@ async function main() {
                                            {type: 'text/javascript'}));
   const THREE = await import(url);
   const d = window.MTAC_REPLAY;
+  const opts = options();
+  if ('filmstrip' in opts) document.body.classList.add('filmstrip');
   const poses = decode(d.poses, Float32Array);
   const contact = decode(d.contact, Uint8Array);
   const command = decode(d.command, Float32Array);
@@ -119,7 +123,6 @@ async function main() {
 
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
   camera.up.set(0, 0, 1);
-  const opts = options();
   let mode = opts.camera || 'follow';
   let azimuth = -Math.PI / 2, elevation = 0.35, distance = 4.5;
   const view = document.getElementById('view');
@@ -149,8 +152,8 @@ async function main() {
       return;
     }
     if (mode === 'track') {  // from the side, moving along x with the robot (filmstrips)
-      camera.position.set(base.x, sideCenter.y - 5.5, base.z + 1.4);
-      camera.lookAt(base.x, sideCenter.y, base.z - 0.2);
+      camera.position.set(base.x, base.y - 4.0, base.z + 0.6);
+      camera.lookAt(base.x, base.y, base.z - 0.15);
       return;
     }
     const r = distance;
@@ -212,10 +215,45 @@ async function main() {
     renderer.render(scene, camera);
     requestAnimationFrame(tick);
   }
+  const labels = [];  // of the filmstrip's panels
+  if ('filmstrip' in opts) {
+    // Drawn again on every animation frame: a resize (the screenshot's) clears the canvas.
+    const strip = () => {
+      filmstrip(Number(opts.filmstrip), Number(opts.from || 0),
+                Number(opts.to || (d.frames - 1) * d.dt_s));
+      requestAnimationFrame(strip);
+    };
+    strip();
+    document.body.dataset.ready = '1';
+    return;
+  }
   show(Math.min(d.frames - 1, Math.round(time / d.dt_s)));
   renderer.render(scene, camera);
   document.body.dataset.ready = '1';
   requestAnimationFrame(tick);
+
+  // K panels of one canvas, each a frame seen from the side, labelled with its time.
+  function filmstrip(k, from, to) {
+    mode = 'track';
+    const w = view.clientWidth, h = view.clientHeight, panel = Math.floor(w / k);
+    renderer.setScissorTest(true);
+    for (let i = 0; i < k; ++i) {
+      const t = k > 1 ? from + (to - from) * i / (k - 1) : from;
+      const frame = Math.min(d.frames - 1, Math.max(0, Math.round(t / d.dt_s)));
+      show(frame);
+      camera.aspect = panel / h;
+      camera.updateProjectionMatrix();
+      renderer.setViewport(i * panel, 0, panel, h);
+      renderer.setScissor(i * panel, 0, panel - 2, h);
+      renderer.render(scene, camera);
+      const label = labels[i] || (labels[i] = view.appendChild(document.createElement('div')));
+      label.className = 'panel-label';
+      label.style.left = `${i * panel + 6}px`;
+      label.textContent = `${(frame * d.dt_s).toFixed(1)} s` +
+          (expert[frame] >= 0 ? `, ${d.expert_names[expert[frame]]}` : '') +
+          (frame === d.frames - 1 ? `, ${d.outcome}` : '');
+    }
+  }
 }
 
 main().catch((e) => { errors.textContent += String(e && e.stack || e) + '\n'; });

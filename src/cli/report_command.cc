@@ -15,7 +15,7 @@
 namespace mtac::cli {
 namespace {
 
-constexpr int kReportStageVersion = 2;  // 2: high-level training curves
+constexpr int kReportStageVersion = 3;  // 2: high-level training curves; 3: replays, filmstrips
 
 namespace stamp_file {
 
@@ -55,10 +55,23 @@ void AddReportCommand(CLI::App& app) {
       return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +
                        InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n");
     };
+    // The replay pages are not committed (docs/report.md, "Replays"): a report whose README
+    // links a missing one is made again.
+    const auto replays_present = [&] {
+      const std::string readme = stamp_file::ReadAll(o->out / "README.md");
+      for (size_t at = readme.find("](replays/"); at != std::string::npos;
+           at = readme.find("](replays/", at + 1)) {
+        const size_t end = readme.find(')', at);
+        if (end == std::string::npos ||
+            !std::filesystem::exists(o->out / readme.substr(at + 2, end - at - 2)))
+          return false;
+      }
+      return true;
+    };
     if (!*force && std::filesystem::is_regular_file(o->in) &&
         std::filesystem::is_regular_file(o->paper) &&
         std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
-        stamp_file::ReadAll(stamp) == fingerprint()) {
+        stamp_file::ReadAll(stamp) == fingerprint() && replays_present()) {
       std::printf("report: %s is up to date\n", o->out.c_str());
       return;
     }

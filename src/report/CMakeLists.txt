@@ -11,6 +11,7 @@ add_library(mtac_report STATIC
   report_inputs.cc
   report_plots.cc
   report_readme.cc
+  replay_plan.cc
   report_text.cc
   results_table.cc
   terrain_tables.cc

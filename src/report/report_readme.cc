@@ -17,8 +17,9 @@ std::string Code(const std::string& text) { return "`" + text + "`"; }
 
 std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
                          const std::vector<Cell>& cells, const std::vector<TerrainReport>& reports,
-                         const std::vector<TrackingFigure>& figures, const ReportInputs& inputs,
-                         bool have_training_curves, const eval::PaperResults& paper) {
+                         const std::vector<TrackingFigure>& figures, const ReplayPlan& replays,
+                         const ReportInputs& inputs, bool have_training_curves,
+                         const eval::PaperResults& paper) {
   const Provenance& p = e.provenance;
   std::ostringstream s;
   std::string names;
@@ -49,8 +50,35 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
   s << "Every cell with its raw numbers: [completion_rates.csv](completion_rates.csv).\n\n"
     << "## Figures\n\n### Completion rates\n\nBars: our completion rate; error bars: 95 % "
        "Wilson interval; diamonds: the paper's value.\n\n";
-  for (const auto& r : reports)
+  for (const auto& r : reports) {
     s << "![" << r.table.caption << "](completion_" << Slug(r.type) << ".png)\n\n";
+    for (const FilmstripPlan& f : replays.filmstrips)
+      if (f.terrain_type == r.type)
+        s << "![filmstrip, " << r.type << "](" << f.png << ")\n\n*" << f.caption
+          << ", seen from its right side, " << Format("%.1f", f.from_s) << " to "
+          << Format("%.1f", f.to_s) << " s ([replay](" << f.page << "))*\n\n";
+  }
+  if (!replays.replays.empty()) {
+    s << "### Replays\n\nSelf-contained pages (`mtac view`; open in any browser, no network): "
+         "the first finished and the first failed trial of every policy on every terrain. "
+         "They are written by `mtac report` and not committed (about 1.5 MB each).\n\n"
+      << "| policy | terrain | finished | failed |\n|---|---|---|---|\n";
+    for (size_t i = 0; i < replays.replays.size();) {
+      const ReplayLink& first = replays.replays[i];
+      std::string finished = "-", failed = "-";
+      size_t j = i;
+      for (; j < replays.replays.size() && replays.replays[j].policy_label == first.policy_label &&
+             replays.replays[j].terrain_type == first.terrain_type;
+           ++j)
+        (replays.replays[j].finished ? finished : failed) =
+            "[trial " + std::to_string(replays.replays[j].trial) + "](" + replays.replays[j].file +
+            ")";
+      s << "| " << first.policy_label << " | " << first.terrain_type << " | " << finished << " | "
+        << failed << " |\n";
+      i = j;
+    }
+    s << "\n";
+  }
   s << "### Command and joint tracking\n\nOne rollout per policy and terrain type: the first "
        "trial at difficulty 100 % (else the largest difficulty run) and the lowest commanded "
        "velocity. Top: commanded (dashed) and measured base velocities; bottom: the left-front "

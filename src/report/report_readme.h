@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "eval/paper_results.h"
+#include "report/replay_plan.h"
 #include "report/report_data.h"
 #include "report/report_inputs.h"
 #include "report/terrain_tables.h"
@@ -22,7 +23,8 @@ struct ReadmeSources {
 
 std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
                          const std::vector<Cell>& cells, const std::vector<TerrainReport>& reports,
-                         const std::vector<TrackingFigure>& figures, const ReportInputs& inputs,
-                         bool have_training_curves, const eval::PaperResults& paper);
+                         const std::vector<TrackingFigure>& figures, const ReplayPlan& replays,
+                         const ReportInputs& inputs, bool have_training_curves,
+                         const eval::PaperResults& paper);
 
 }  // namespace mtac::report

@@ -19,6 +19,7 @@
 #include "report/terrain_tables.h"
 #include "report/tracking_figures.h"
 #include "report/training_plots.h"
+#include "stages/report_replays.h"
 
 namespace mtac::stages {
 
@@ -106,9 +107,11 @@ ReportSummary RunReport(const ReportOptions& options) {
                              "`: high-level training curves failed: " + error.what());
     }
   }
+  const report::ReplayPlan replays = WriteReplayMedia(
+      options.in, options.out, report::PlanReplays(e, terrains), summary.files, inputs.notes);
   const report::ReadmeSources sources{options.in, options.out, options.paper, options.profiles_dir};
-  write("README.md",
-        report::ReportReadme(sources, e, cells, reports, figures, inputs, have_curves, paper));
+  write("README.md", report::ReportReadme(sources, e, cells, reports, figures, replays, inputs,
+                                          have_curves, paper));
   summary.notes = inputs.notes;
   return summary;
 }

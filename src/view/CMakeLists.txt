@@ -3,6 +3,7 @@
 # three.js (web/node_modules, pinned by web/package-lock.json) and web/replay.js.
 add_library(mtac_view STATIC
   replay.cc
+  headless_browser.cc
   replay_page.cc
   web_assets.cc)
 target_link_libraries(mtac_view PUBLIC mtac_core mtac_terrain mtac_sim mtac_eval mtac_hrl)

@@ -143,6 +143,9 @@ std::string ReplayPage(const Replay& replay) {
        << "#bar { height: 72px; padding: 4px 8px; box-sizing: border-box; }\n"
        << "#time { width: 40%; vertical-align: middle; }\n"
        << "#errors { color: #b00; white-space: pre; position: absolute; bottom: 0; }\n"
+       << "body.filmstrip #bar { display: none; }\nbody.filmstrip #view { top: 0; }\n"
+       << ".panel-label { position: absolute; top: 4px; font: 12px sans-serif; color: #222; "
+          "background: rgba(255, 255, 255, 0.7); padding: 1px 4px; }\n"
        << "</style>\n</head>\n<body>\n<div id=\"bar\"><b>" << HtmlEscaped(replay.title)
        << "</b><br><button id=\"play\">pause</button> <input id=\"time\" type=\"range\" min=\"0\" "
           "value=\"0\"> speed <select id=\"speed\"><option>0.25</option><option>0.5</option>"
