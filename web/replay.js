@@ -224,11 +224,13 @@ async function main() {
       requestAnimationFrame(strip);
     };
     strip();
+    document.body.dataset.loadMs = performance.now().toFixed(0);
     document.body.dataset.ready = '1';
     return;
   }
   show(Math.min(d.frames - 1, Math.round(time / d.dt_s)));
   renderer.render(scene, camera);
+  document.body.dataset.loadMs = performance.now().toFixed(0);  // navigation to first frame
   document.body.dataset.ready = '1';
   requestAnimationFrame(tick);
 

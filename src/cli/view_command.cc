@@ -1,11 +1,14 @@
 #include "cli/view_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/hdf5_file.h"
 #include "core/output_lock.h"
 #include "view/replay.h"
 #include "view/replay_page.h"
@@ -25,8 +28,12 @@ void AddViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* command = app.add_subcommand(
       "view", "Write a self-contained HTML page that replays one recorded trial in 3-D");
-  command->add_option("--rollout", o->rollout, "Evaluation file (mtac evaluate)")->required();
-  command->add_option("--trial", o->trial, "Row of the file's /trials table (0 = the first)");
+  command
+      ->add_option("--rollout", o->rollout,
+                   "Evaluation file (mtac evaluate) or rollout file (mtac play)")
+      ->required();
+  command->add_option("--trial", o->trial,
+                      "Row of the evaluation's /trials table, or the play episode (0 = the first)");
   command->add_option("--policy", o->filter.policy,
                       "Without --trial: the first trial of this policy (a name of the sweep)");
   command->add_option("--terrain-type", o->filter.terrain_type,
@@ -36,8 +43,22 @@ void AddViewCommand(CLI::App& app) {
                       "timed_out, sim_failure, or failed for any but finished)");
   command->add_option("--out", o->out, "The HTML file to write")->required();
   command->callback([o] {
-    const int64_t trial = o->trial >= 0 ? o->trial : view::FindTrial(o->rollout, o->filter);
-    const view::Replay replay = view::ReadEvaluationReplay(o->rollout, trial);
+    const std::string schema = h5::Reader(o->rollout).GetStringAttribute("/", "schema");
+    view::Replay replay;
+    if (schema == "mtac.rollout") {  // mtac play: --trial is the episode
+      if (!o->filter.policy.empty() || !o->filter.terrain_type.empty() ||
+          !o->filter.outcome.empty())
+        throw Error(o->rollout.string() +
+                    ": a play rollout has no policies, terrain types or outcomes to choose "
+                    "from; choose the episode with --trial");
+      replay = view::ReadPlayReplay(o->rollout, std::max(0LL, o->trial));
+    } else if (schema == "mtac.evaluation") {
+      const int64_t trial = o->trial >= 0 ? o->trial : view::FindTrial(o->rollout, o->filter);
+      replay = view::ReadEvaluationReplay(o->rollout, trial);
+    } else {
+      throw Error(o->rollout.string() + ": schema is '" + schema +
+                  "', expected 'mtac.evaluation' (mtac evaluate) or 'mtac.rollout' (mtac play)");
+    }
     const std::string page = view::ReplayPage(replay);
     const OutputLock lock(o->out);
     WriteFileAtomic(o->out, page);

@@ -4,6 +4,7 @@
 add_library(mtac_view STATIC
   replay.cc
   headless_browser.cc
+  play_replay.cc
   replay_page.cc
   web_assets.cc)
 target_link_libraries(mtac_view PUBLIC mtac_core mtac_terrain mtac_sim mtac_eval mtac_hrl)

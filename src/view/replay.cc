@@ -38,10 +38,13 @@ std::vector<T> Rows(const h5::Reader& reader, const std::string& name, int64_t f
   return {array.data.begin() + first * columns, array.data.begin() + needed};
 }
 
+}  // namespace
+
 ReplayTerrain TerrainPatch(const terrain::Heightfield& field, const sim::ContactConfig& contact,
                            double x0, double x1, double y0, double y1) {
   const auto index = [&](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / field.cell_size_m)), 0, n - 1);
+    const double cell = std::floor((v - origin) / field.cell_size_m);
+    return static_cast<int>(std::clamp(cell, 0.0, static_cast<double>(n - 1)));
   };
   const int ix0 = index(x0, field.origin_x_m, field.nx),
             ix1 = index(x1, field.origin_x_m, field.nx);
@@ -64,8 +67,6 @@ ReplayTerrain TerrainPatch(const terrain::Heightfield& field, const sim::Contact
     }
   return t;
 }
-
-}  // namespace
 
 std::vector<double> BodyPoses(const sim::RobotModel& model, const Eigen::Vector3d& p_GB_G,
                               const Eigen::Quaterniond& q_GB,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/robot_model.h"
+#include "terrain/heightfield.h"
 
 namespace mtac::view {
 
@@ -60,6 +61,11 @@ std::vector<double> BodyPoses(const sim::RobotModel& model, const Eigen::Vector3
                               const Eigen::Quaterniond& q_GB,
                               const std::vector<double>& joint_pos_rad);
 
+// The patch [x0, x1] x [y0, y1] (m, G; clamped to the field) of `field` as the surface of
+// `contact` (its terrain_surface: the trimesh's vertex shifts, or none for bilinear).
+ReplayTerrain TerrainPatch(const terrain::Heightfield& field, const sim::ContactConfig& contact,
+                           double x0, double x1, double y0, double y1);
+
 // The collision shapes of `model`, feet marked.
 std::vector<ReplayShape> RobotShapes(const sim::RobotModel& model);
 
@@ -73,6 +79,12 @@ struct TrialFilter {
 };
 // The matching row of /trials; a one-line error naming the file and what it has when none does.
 int64_t FindTrial(const std::filesystem::path& evaluation, const TrialFilter& filter);
+
+// Episode `episode` of a `mtac play` rollout file (schema mtac.rollout), until its episode ended
+// (the first step not alive, kept); the terrain is the file's recorded terrain input, or a flat
+// patch under the path on the plane. There is no course: the start and finish lines mark where the
+// base began and ended.
+Replay ReadPlayReplay(const std::filesystem::path& rollout, int64_t episode);
 
 // Trial `trial` (a row of /trials) of an evaluation file; reads the trial's policy file (for the
 // robot and its terrain surface) and terrain file. Errors are one line naming the file.

@@ -172,10 +172,23 @@ TEST_CASE("mtac view writes a replay that a browser plays", "[cli][view]") {
     REQUIRE(dx_m > 2.5);  // the drift added above, and what the policy walked
     CHECK((last.robot_mean_x - first.robot_mean_x) * dx_m > 0.0);
   }
+  SECTION("a play rollout replays too") {
+    must(
+        "play --policy artifacts/policies/a.h5 --terrain artifacts/terrain/t.h5 --episodes 2 "
+        "--duration 2 --out play.h5");
+    must("view --rollout play.h5 --trial 1 --out play.html");
+    const std::string dom =
+        Chromium(dir.path(), "--dump-dom 'file://" + (dir / "play.html").string() + "#t=0'");
+    CHECK(dom.find("data-ready=\"1\"") != std::string::npos);
+    CHECK(dom.find("<div id=\"errors\"></div>") != std::string::npos);
+    const auto r = run("view --rollout play.h5 --trial 2 --out x.html");
+    CHECK(r.err.find("episode 2 is out of range: the file has 2 episodes") != std::string::npos);
+  }
   SECTION("bad input is one line") {
     auto r = run("view --rollout artifacts/policies/a.h5 --out x.html");
     CHECK(r.exit_code == 1);
-    CHECK(r.err.find("schema is 'mtac.policy', expected 'mtac.evaluation'") != std::string::npos);
+    CHECK(r.err.find("schema is 'mtac.policy', expected 'mtac.evaluation' (mtac evaluate) or "
+                     "'mtac.rollout' (mtac play)") != std::string::npos);
     r = run("view --rollout artifacts/eval/tiny.h5 --trial 3 --out x.html");
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("trial 3 is out of range: the file has 1 trials") != std::string::npos);
