@@ -15,6 +15,9 @@ const status = document.getElementById('status');
 const errors = document.getElementById('errors');
 window.addEventListener('error', (e) => { errors.textContent += e.message + '\n'; });
 window.addEventListener('unhandledrejection', (e) => { errors.textContent += String(e.reason) + '\n'; });
+// Console errors too (three.js reports shader and WebGL failures there), so tests can see them.
+const consoleError = console.error.bind(console);
+console.error = (...args) => { errors.textContent += args.join(' ') + '\n'; consoleError(...args); };
 
 function decode(b64, Type) {
   const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
