@@ -2,7 +2,8 @@
 # Checks that a report folder (mtac report --out DIR) holds every expected table and plot and
 # that they parse: README.md links only to files that exist, every CSV has one field count
 # (quotes respected), every PNG is a PNG, and the paper's three tables and the test-map table
-# are there in Markdown, LaTeX and CSV. Values are not checked (smoke runs learn nothing).
+# are there in Markdown, LaTeX and CSV, with a filmstrip each and replay pages. Values are not
+# checked (smoke runs learn nothing).
 set -euo pipefail
 dir=${1:?usage: check_report.sh REPORT_DIR}
 fail() { echo "check_report: $dir: $*" >&2; exit 1; }
@@ -36,5 +37,18 @@ for table in stairs bumpy steps test_map; do
   done
 done
 [[ -s $dir/completion_rates.csv ]] || fail "completion_rates.csv is missing or empty"
+# Replays and filmstrips (docs/report.md, "Replays"): a filmstrip per table, replay pages that
+# embed three.js and the trial's data.
+for table in stairs bumpy steps test_map; do
+  [[ -s $dir/filmstrip_$table.png ]] || fail "filmstrip_$table.png is missing or empty"
+done
+n_html=0
+for page in "$dir"/replays/*.html; do
+  [[ -e $page ]] || break
+  n_html=$((n_html + 1))
+  grep -q 'id="three-module"' "$page" && grep -q 'window.MTAC_REPLAY = {' "$page" ||
+    fail "$(basename "$page") is not a complete replay page"
+done
+[[ $n_html -gt 0 ]] || fail "no replay pages in replays/"
 grep -q '\\begin{tabular}' "$dir"/*.tex || fail "no LaTeX tabular"
-echo "check_report: $dir: README, $n_csv CSV tables and $(ls "$dir"/*.png 2>/dev/null | wc -l) plots OK"
+echo "check_report: $dir: README, $n_csv CSV tables, $(ls "$dir"/*.png 2>/dev/null | wc -l) plots and $n_html replays OK"
