@@ -52,6 +52,21 @@ inline void WriteTinyTerrainConfigs(const std::filesystem::path& dir) {
             "eval_rows: {num_sections: 1, num_realizations: 1}\n");
 }
 
+// The sweep of a tiny pipeline, written to `path`: one policy "p" (label P, file `policy_file`)
+// on one bumpy row cell (difficulty 1.0, 1 m/s, one trial) with the trial settings `trial` (a
+// YAML flow map such as "{time_budget_factor: 0.05}").
+inline void WriteTinySweep(const std::filesystem::path& path, const std::string& policy_file,
+                           const std::string& trial) {
+  WriteText(path,
+            "name: tiny\npolicies: [{name: p, label: P, file: " + policy_file +
+                "}]\n"
+                "rows: {terrain_file: artifacts/terrain/rows.h5, policies: [p], terrain_types: "
+                "[bumpy],\n"
+                "       difficulty_scales: [1.0], velocities_mps: [1.0], num_trials: 1}\n"
+                "trial: " +
+                trial + "\n");
+}
+
 inline size_t Lines(const std::string& s) {
   size_t n = 0;
   for (char c : s) n += c == '\n';

@@ -38,12 +38,8 @@ struct Pipeline {
       mtac::testing::WriteText(
           dir / (std::string(name) + ".yaml"),
           "name: " + std::string(name) + "\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
-    mtac::testing::WriteText(
-        dir / "sweep.yaml",
-        "name: tiny\npolicies: [{name: p, label: P, file: artifacts/policies/a.h5}]\n"
-        "rows: {terrain_file: artifacts/terrain/rows.h5, policies: [p], terrain_types: [bumpy],\n"
-        "       difficulty_scales: [1.0], velocities_mps: [1.0], num_trials: 1}\n"
-        "trial: {time_budget_factor: 0.05}\n");
+    mtac::testing::WriteTinySweep(dir / "sweep.yaml", "artifacts/policies/a.h5",
+                                  "{time_budget_factor: 0.05}");
     MustRun("terrain --config terrain.yaml --out artifacts/terrain/t.h5 --no-picture");
     MustRun("terrain --config rows.yaml --out artifacts/terrain/rows.h5 --no-picture");
     for (const char* name : {"a", "b"})

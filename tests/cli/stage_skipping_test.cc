@@ -22,12 +22,8 @@ struct Pipeline {
     mtac::testing::WriteTinyTerrainConfigs(dir.path());
     mtac::testing::WriteText(dir / "expert.yaml",
                              "name: tiny\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
-    mtac::testing::WriteText(
-        dir / "sweep.yaml",
-        "name: tiny\npolicies: [{name: p, label: P, file: artifacts/policies/tiny.h5}]\n"
-        "rows: {terrain_file: artifacts/terrain/rows.h5, policies: [p], terrain_types: [bumpy],\n"
-        "       difficulty_scales: [1.0], velocities_mps: [1.0], num_trials: 1}\n"
-        "trial: {time_budget_factor: 0.05}\n");
+    mtac::testing::WriteTinySweep(dir / "sweep.yaml", "artifacts/policies/tiny.h5",
+                                  "{time_budget_factor: 0.05}");
   }
   // Runs one stage command in the pipeline folder; returns its stdout (fails the test on error).
   std::string Run(const std::string& args) const {

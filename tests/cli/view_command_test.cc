@@ -116,12 +116,8 @@ TEST_CASE("mtac view writes a replay that a browser plays", "[cli][view]") {
   mtac::testing::WriteTinyTerrainConfigs(dir.path());
   mtac::testing::WriteText(dir / "a.yaml",
                            "name: a\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
-  mtac::testing::WriteText(
-      dir / "sweep.yaml",
-      "name: tiny\npolicies: [{name: p, label: P, file: artifacts/policies/a.h5}]\n"
-      "rows: {terrain_file: artifacts/terrain/rows.h5, policies: [p], terrain_types: [bumpy],\n"
-      "       difficulty_scales: [1.0], velocities_mps: [1.0], num_trials: 1}\n"
-      "trial: {time_budget_factor: 0.2, rollout_stride_steps: 1}\n");
+  mtac::testing::WriteTinySweep(dir / "sweep.yaml", "artifacts/policies/a.h5",
+                                "{time_budget_factor: 0.2, rollout_stride_steps: 1}");
   must("terrain --config terrain.yaml --out artifacts/terrain/t.h5 --no-picture");
   must("terrain --config rows.yaml --out artifacts/terrain/rows.h5 --no-picture");
   must("train-expert --quiet --profile smoke --config a.yaml");
