@@ -16,20 +16,26 @@ double TrialLength_s(const Evaluation& e, int64_t row) {
          e.rollouts.dt_s;
 }
 
-std::string Describe(const Evaluation& e, int64_t row) {
+// "100 %, 0.75 m/s, trial 3" (no difficulty on the held-out test map).
+std::string TrialInCell(const Evaluation& e, int64_t row) {
   const EvalTrials& t = e.trials;
   const double scale = t.difficulty_scale[row];
   char cell[96];
   if (std::isfinite(scale))
-    std::snprintf(cell, sizeof(cell), " %.0f %%, %.2f m/s", 100.0 * scale, t.velocity_mps[row]);
+    std::snprintf(cell, sizeof(cell), "%.0f %%, %.2f m/s, trial %d", 100.0 * scale,
+                  t.velocity_mps[row], t.trial[row]);
   else
-    std::snprintf(cell, sizeof(cell), ", %.2f m/s", t.velocity_mps[row]);
+    std::snprintf(cell, sizeof(cell), "%.2f m/s, trial %d", t.velocity_mps[row], t.trial[row]);
+  return cell;
+}
+
+std::string Describe(const Evaluation& e, int64_t row) {
+  const EvalTrials& t = e.trials;
   std::string s = e.policies[t.policy[row]].label;
   s += ", ";
   s += t.terrain_type[row];
-  s += cell;
-  s += ", trial ";
-  s += std::to_string(t.trial[row]);
+  s += " ";
+  s += TrialInCell(e, row);
   s += ": ";
   s += t.outcome[row];
   return s;
@@ -54,7 +60,8 @@ ReplayPlan PlanReplays(const Evaluation& e, const std::vector<std::string>& terr
             plan.replays.push_back({e.policies[policy].label, type, finished,
                                     static_cast<int64_t>(i),
                                     "replays/" + Slug(e.policies[policy].name) + "_" + Slug(type) +
-                                        (finished ? "_finished" : "_failed") + ".html"});
+                                        (finished ? "_finished" : "_failed") + ".html",
+                                    TrialInCell(e, static_cast<int64_t>(i))});
             break;
           }
     if (order.empty()) continue;

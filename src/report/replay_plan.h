@@ -20,6 +20,7 @@ struct ReplayLink {
   bool finished = false;
   int64_t trial = 0;  // row of /trials
   std::string file;   // relative to the report folder, e.g. "replays/expert_stairs_failed.html"
+  std::string label;  // the trial in its cell, e.g. "100 %, 0.75 m/s, trial 3"
 };
 
 struct FilmstripPlan {

@@ -71,8 +71,7 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
              replays.replays[j].terrain_type == first.terrain_type;
            ++j)
         (replays.replays[j].finished ? finished : failed) =
-            "[trial " + std::to_string(replays.replays[j].trial) + "](" + replays.replays[j].file +
-            ")";
+            "[" + replays.replays[j].label + "](" + replays.replays[j].file + ")";
       s << "| " << first.policy_label << " | " << first.terrain_type << " | " << finished << " | "
         << failed << " |\n";
       i = j;
