@@ -32,15 +32,23 @@ void AddViewCommand(CLI::App& app) {
       ->add_option("--rollout", o->rollout,
                    "Evaluation file (mtac evaluate) or rollout file (mtac play)")
       ->required();
-  command->add_option("--trial", o->trial,
-                      "Row of the evaluation's /trials table, or the play episode (0 = the first)");
-  command->add_option("--policy", o->filter.policy,
-                      "Without --trial: the first trial of this policy (a name of the sweep)");
-  command->add_option("--terrain-type", o->filter.terrain_type,
-                      "Without --trial: ... on this terrain type (stairs, bumpy, steps, test_map)");
-  command->add_option("--outcome", o->filter.outcome,
-                      "Without --trial: ... with this outcome (finished, fell, stuck, left_course, "
-                      "timed_out, sim_failure, or failed for any but finished)");
+  CLI::Option* trial =
+      command
+          ->add_option("--trial", o->trial,
+                       "Row of the evaluation's /trials table, or the play episode (0 = the first)")
+          ->check(CLI::Range(0, 100000000));
+  for (CLI::Option* filter :
+       {command->add_option(
+            "--policy", o->filter.policy,
+            "Without --trial: the first trial of this policy (a name of the sweep)"),
+        command->add_option(
+            "--terrain-type", o->filter.terrain_type,
+            "Without --trial: ... on this terrain type (stairs, bumpy, steps, test_map)"),
+        command->add_option(
+            "--outcome", o->filter.outcome,
+            "Without --trial: ... with this outcome (finished, fell, stuck, "
+            "left_course, timed_out, sim_failure, or failed for any but finished)")})
+    filter->excludes(trial);
   command->add_option("--out", o->out, "The HTML file to write")->required();
   command->callback([o] {
     const std::string schema = h5::Reader(o->rollout).GetStringAttribute("/", "schema");
