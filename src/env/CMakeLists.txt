@@ -10,6 +10,7 @@ add_library(mtac_env STATIC
   env_state_io.cc
   feet_air_time.cc
   locomotion_env.cc
+  locomotion_env_observation.cc
   observations.cc
   reward_schedule.cc
   rewards.cc
