@@ -94,11 +94,12 @@ void AddDriftAlongX(const fs::path& file, double dx_m) {
 
 std::string Chromium(const fs::path& dir, const std::string& args) {
   const fs::path out = dir / "chromium.out";
-  const std::string command = "cd '" + dir.string() +
-                              "' && timeout 120 chromium --headless --no-sandbox "
-                              "--enable-unsafe-swiftshader --use-angle=swiftshader "
-                              "--virtual-time-budget=5000 " +
-                              args + " > chromium.out 2> chromium.err";
+  const std::string command =
+      "cd '" + dir.string() +
+      "' && timeout 120 chromium --headless --no-sandbox --disable-dev-shm-usage "
+      "--enable-unsafe-swiftshader --use-angle=swiftshader "
+      "--virtual-time-budget=5000 " +
+      args + " > chromium.out 2> chromium.err";
   INFO(command);
   REQUIRE(std::system(command.c_str()) == 0);
   return mtac::testing::ReadText(out);
