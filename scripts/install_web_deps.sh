@@ -6,7 +6,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/../web"
 want=$(sed -n '/"node_modules\/three"/,/}/s/.*"version": "\([^"]*\)".*/\1/p' package-lock.json)
-have=$(sed -n 's/.*"version": "\([^"]*\)".*/\1/p' node_modules/three/package.json 2>/dev/null | head -1)
+have=""
+if [[ -f node_modules/three/package.json ]]; then
+  have=$(sed -n 's/.*"version": "\([^"]*\)".*/\1/p' node_modules/three/package.json | head -1)
+fi
 if [[ -n "$want" && "$have" == "$want" ]]; then
   echo "web deps: three $have present"
   exit 0
