@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/contact_work_summary.h"
 #include "core/rng.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
@@ -64,6 +65,7 @@ struct TimingResult {
   double sim_s_per_wall_s = 0.0;  // all robots
   double speedup = 1.0;
   int num_diverged = 0;  // robots with a non-finite state or a base speed above 10 m/s at the end
+  ContactWorkSummary contact;  // the timed steps' contact work
 };
 
 void PlaceRobots(sim::RobotBatch& batch, const terrain::Heightfield& field) {
@@ -100,6 +102,7 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   const double control_dt = model->config.dt_s * model->config.decimation;
   Drive(batch, static_cast<int>(0.2 / control_dt), 1);  // settle (not timed)
   const int steps = static_cast<int>(options.sim_seconds / control_dt);
+  batch.ResetContactWork();
   const auto start = Clock::now();
   Drive(batch, steps, 2);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -111,6 +114,7 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
   r.us_per_physics_step = r.us_per_control_step / model->config.decimation;
   r.sim_s_per_wall_s = robot_control_steps * control_dt / wall;
+  r.contact = Summarize(batch.contact_work());
   for (int i = 0; i < batch.num_robots(); ++i) {
     const sim::RobotData& d = batch.data(i);
     bool finite = true;
@@ -246,9 +250,10 @@ int RunSimBench(const SimBenchOptions& options) {
           "%s{\"terrain\": \"%s\", \"surface\": \"%s\", \"threads\": %d, "
           "\"us_per_physics_step\": %.2f, "
           "\"us_per_control_step\": %.1f, \"sim_s_per_wall_s\": %.1f, \"speedup\": %.2f, "
-          "\"diverged\": %d}",
+          "\"diverged\": %d, \"contact_work\": %s}",
           k ? ", " : "", t.terrain.c_str(), t.surface.c_str(), t.threads, t.us_per_physics_step,
-          t.us_per_control_step, t.sim_s_per_wall_s, t.speedup, t.num_diverged);
+          t.us_per_control_step, t.sim_s_per_wall_s, t.speedup, t.num_diverged,
+          ToJson(t.contact).c_str());
     }
     std::printf("], \"kb_per_robot\": %.1f, \"accuracy\": [", kb_per_robot);
     for (size_t k = 0; k < accuracy.size(); ++k)
@@ -271,6 +276,11 @@ int RunSimBench(const SimBenchOptions& options) {
                 t.surface.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
                 t.sim_s_per_wall_s, t.speedup, t.num_diverged);
   std::printf("(us per step: per robot on one core = wall time x threads / robot steps)\n");
+  std::printf("contact work per physics step (single-thread runs):\n");
+  for (const auto& t : timings)
+    if (t.threads == 1)
+      std::printf("  %-7s %-8s %s\n", t.terrain.c_str(), t.surface.c_str(),
+                  ToText(t.contact).c_str());
   std::printf("peak resident memory per robot (1024 robots): %.1f kB\n", kb_per_robot);
   std::printf(
       "accuracy (2 s drop from 0.6 m and stand at the default pose, RMS over 10 ms samples):\n");

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/contact_work_summary.h"
 #include "core/phase_profile.h"
 #include "env/locomotion_env.h"
 #include "rl/on_policy_runner.h"
@@ -79,6 +80,7 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
   environment.set_phase_profile(&profile);
   runner.set_phase_profile(&profile);
   double iteration_s = 0.0;
+  environment.ResetContactWork();
   for (int i = 0; i < options.iterations; ++i) {
     environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     const rl::IterationStats stats = runner.RunIteration();
@@ -89,13 +91,24 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
   iteration_s /= options.iterations;
   const double transitions = static_cast<double>(runner.ppo().storage().num_transitions());
   const std::vector<Row> rows = Rows(profile, iteration_s);
+  const ContactWorkSummary contact = Summarize(environment.batch().contact_work());
+  // Thread time over wall time x threads: below 1 where a thread waits for the other's robots.
+  const auto efficiency = [&](Phase section, Phase threads) {
+    const double wall = profile.wall(section);
+    return wall > 0.0 ? profile.thread(threads) / (wall * options.threads) : 0.0;
+  };
+  const double physics_efficiency = efficiency(Phase::kPhysics, Phase::kPhysicsThreads);
+  const double gradient_efficiency = efficiency(Phase::kGradient, Phase::kGradientThreads);
   if (options.json) {
     std::printf("{\"name\": \"%s\", \"num_envs\": %d, \"threads\": %d, \"iterations\": %d, ",
                 config.name.c_str(), config.env.num_envs, options.threads, options.iterations);
     std::printf("\"steps_per_s\": %.1f, \"phases_ms\": {", transitions / iteration_s);
     for (size_t i = 0; i < rows.size(); ++i)
       std::printf("%s\"%s\": %.3f", i ? ", " : "", rows[i].name.c_str(), rows[i].ms);
-    std::printf("}}\n");
+    std::printf(
+        "}, \"physics_parallel_efficiency\": %.4f, \"gradient_parallel_efficiency\": %.4f, ",
+        physics_efficiency, gradient_efficiency);
+    std::printf("\"contact_work\": %s}\n", ToJson(contact).c_str());
     return 0;
   }
   std::printf("%s: %d robots x %d steps, %d threads, %d timed iterations after %d warm-up\n",
@@ -114,6 +127,11 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
   std::printf(
       "\nPhases inside parallel sections (indented twice) are apportioned by their share of the "
       "section's thread time.\n");
+  std::printf(
+      "Parallel efficiency (thread time / (wall time x threads)): physics %.2f, minibatch "
+      "gradients %.2f.\n",
+      physics_efficiency, gradient_efficiency);
+  std::printf("Contact work per physics step: %s.\n", ToText(contact).c_str());
   return 0;
 }
 

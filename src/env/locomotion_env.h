@@ -114,6 +114,8 @@ class LocomotionEnv final : public VecEnv {
     profile_ = profile;
     batch_.set_phase_profile(profile);
   }
+  // Restarts the batch's contact-work counters (sim/contact_work.h), for the benchmarks.
+  void ResetContactWork() { batch_.ResetContactWork(); }
 
   static constexpr int kEnvStateLayoutVersion = 2;
 

@@ -12,8 +12,8 @@ Vec3 Tangential(const Vec3& v, const Vec3& n) { return v - n.dot(v) * n; }
 
 }  // namespace
 
-void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact, double friction,
-                          double dt_s, ContactVector& F) {
+int SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact, double friction,
+                         double dt_s, ContactVector& F) {
   const int m = p.num_points;
   const double k = contact.stiffness_N_per_m, c = contact.damping_Ns_per_m;
   const double v_eps = contact.friction_smoothing_mps;
@@ -30,6 +30,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
   ContactVector rhs(3 * m), v_new(3 * m);
   Eigen::PartialPivLU<ContactMatrix> lu(3 * m);
   const int max_rounds = contact.friction_passes + 2 * m;
+  int num_solves = 0;
   for (int round = 0; round < max_rounds; ++round) {
     // 1. Assemble: normal rows n n^T (F_i + dt c (A F)_i) = n (k pen - c n.v_free); stick rows
     //    P_t (F_i + dt D (A F)_i) = -P_t D v_free, with D = mu F_n / v_eps when sticking and the
@@ -55,6 +56,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
     // 2. Solve and compute the implied end-of-step velocities.
     lu.compute(system);
     F = lu.solve(rhs);
+    ++num_solves;
     v_new.noalias() = p.v_free + dt_s * p.A * F;
     // 3. Update: pulling points leave (most negative first), sticking points whose force exceeds
     //    the friction cone slip, slopes follow the new normal forces and slip speeds.
@@ -98,6 +100,7 @@ void SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact,
     if (ft.norm() > cap) ft *= cap / ft.norm();
     F.segment<3>(3 * i) = fn * n + ft;
   }
+  return num_solves;
 }
 
 void CalcExplicitContact(const ContactProblem& p, const ContactConfig& contact, double friction,

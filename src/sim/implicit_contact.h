@@ -28,9 +28,10 @@ struct ContactProblem {
   std::array<double, kMaxContactPoints> penetration_m;
 };
 
-// Solves for F (3m, N, world frame). No heap allocation.
-void SolveImplicitContact(const ContactProblem& problem, const ContactConfig& contact,
-                          double friction, double dt_s, ContactVector& F);
+// Solves for F (3m, N, world frame) and returns the number of linear solves (rounds) it took.
+// No heap allocation.
+int SolveImplicitContact(const ContactProblem& problem, const ContactConfig& contact,
+                         double friction, double dt_s, ContactVector& F);
 
 // The explicit law with the same constants: F_i = k pen_i n_i - C_i v_i at the given velocities
 // (problem.v_free holds the step-start velocities; A is not used), then the Coulomb cap.

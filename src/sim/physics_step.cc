@@ -149,6 +149,8 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
   data.delassus.noalias() = s.J * s.MinvJT;
   data.minv_jt = s.MinvJT;
   data.delassus_age = 0;
+  ++s.work.delassus_refreshes;
+  s.work.minv_columns += 3 * n;
 }
 
 // 3. Contact forces and the total acceleration s.udot.
@@ -162,11 +164,13 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
     m = FindTouchingPoints(model, surface, s, data);
   }
   data.num_touching_points = m;
+  s.work.touching_points += m;
   s.udot = s.udot_free;
   if (m == 0) {
     std::fill(data.was_touching.begin(), data.was_touching.end(), 0);
     return;
   }
+  ++s.work.steps_in_contact;
   const bool implicit = model.implicit_contact;
   ContactProblem& p = s.problem;
   p.num_points = m;
@@ -209,7 +213,9 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
   p.v_free.resize(3 * m);
   p.v_free.noalias() = s.J * s.u_free;
   if (implicit) {
-    SolveImplicitContact(p, model.config.contact, data.friction, dt, s.F);
+    const int64_t solves = SolveImplicitContact(p, model.config.contact, data.friction, dt, s.F);
+    s.work.solves += solves;
+    s.work.solve_rows_cubed += solves * (3 * m) * (3 * m) * (3 * m);
   } else {
     CalcExplicitContact(p, model.config.contact, data.friction, s.F);
   }
@@ -260,6 +266,7 @@ StepScratch MakeStepScratch(const RobotModel& model) {
 
 void StepRobot(const RobotModel& model, const TerrainSurface& surface, SimbodyInstance& inst,
                StepScratch& s, RobotData& data) {
+  ++s.work.physics_steps;
   LoadKinematics(model, inst, s, data);
   CalcFreeAcceleration(model, inst, s, data);
   ApplyContact(model, surface, inst, s, data);

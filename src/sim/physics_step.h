@@ -14,6 +14,7 @@
 
 #include <Simbody.h>
 
+#include "sim/contact_work.h"
 #include "sim/implicit_contact.h"
 #include "sim/robot_data.h"
 #include "sim/simbody_instance.h"
@@ -39,6 +40,7 @@ struct StepScratch {
   // When not null, the seconds spent finding the touching points (terrain queries) are added
   // here (the owning worker's slot; core/phase_profile.h).
   double* contact_geometry_s = nullptr;
+  ContactWork work;  // what this worker's steps did (counted always; read by the benchmarks)
 };
 
 StepScratch MakeStepScratch(const RobotModel& model);

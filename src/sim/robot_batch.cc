@@ -151,6 +151,16 @@ void RobotBatch::SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_m
   data_[robot].u[4] = vy_mps;
 }
 
+ContactWork RobotBatch::contact_work() const {
+  ContactWork total;
+  for (const auto& worker : workers_) total += worker->scratch.work;
+  return total;
+}
+
+void RobotBatch::ResetContactWork() {
+  for (auto& worker : workers_) worker->scratch.work = ContactWork{};
+}
+
 size_t RobotBatch::ApproxBytesPerRobot() const {
   const RobotData& d = data_[0];
   size_t bytes = sizeof(RobotData) +

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/thread_pool.h"
+#include "sim/contact_work.h"
 #include "sim/robot_data.h"
 #include "sim/robot_model.h"
 #include "terrain/heightfield.h"
@@ -75,6 +76,11 @@ class RobotBatch {
   void set_phase_profile(PhaseProfile* profile);
   // The batch's threads, for per-robot work of the environment around the physics.
   ThreadPool& pool() { return pool_; }
+
+  // The contact work of all physics steps since construction or the last ResetContactWork
+  // (contact_work.h): counted always, for the benchmarks.
+  ContactWork contact_work() const;
+  void ResetContactWork();
 
   // Bytes of per-robot data plus this robot's share of the per-thread Systems and scratch.
   size_t ApproxBytesPerRobot() const;
