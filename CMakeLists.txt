@@ -30,6 +30,9 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+# ONNX 1.12 and its protobuf types (libonnx-dev, libprotobuf-dev): mtac export (src/deploy).
+find_package(Protobuf REQUIRED)
+find_package(ONNX REQUIRED CONFIG)
 find_package(Catch2 2 REQUIRED)
 # SHA-256 of input artifacts (core/sha256.h): GNU Nettle.
 find_package(PkgConfig REQUIRED)

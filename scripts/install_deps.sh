@@ -10,6 +10,9 @@
 # Chromium renders the replay pages headless (`mtac view`, the report's filmstrips, their test);
 # three.js, which those pages embed, comes from the npm registry at the version pinned in
 # web/package-lock.json (scripts/install_web_deps.sh, run by `make deps` after this script).
+# ONNX (libonnx-dev, with protobuf's runtime) builds and checks the graphs of `mtac export`; the
+# runtime that the tests run them with, onnxruntime-node, comes from the npm registry too
+# (tools/onnx_runtime/package-lock.json).
 set -euo pipefail
 
 packages=(
@@ -26,6 +29,7 @@ packages=(
   nettle-dev
   gnuplot-nox
   chromium
+  libonnx-dev libprotobuf-dev
 )
 # Node.js and npm fetch three.js (scripts/install_web_deps.sh); a machine that has them from
 # elsewhere (NodeSource) keeps its own.

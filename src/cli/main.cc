@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/evaluate_command.h"
+#include "cli/export_command.h"
 #include "cli/play_command.h"
 #include "cli/report_command.h"
 #include "cli/terrain_command.h"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   mtac::cli::AddReportCommand(app);
   mtac::cli::AddPlayCommand(app);
   mtac::cli::AddViewCommand(app);
+  mtac::cli::AddExportCommand(app);
   mtac::cli::AddPlotTrainingCommand(app);
   mtac::cli::AddRobotInfoCommand(app);
   mtac::cli::AddMathEnvCommand(app);
