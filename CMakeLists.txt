@@ -33,6 +33,8 @@ find_package(PNG REQUIRED)
 # ONNX 1.12 and its protobuf types (libonnx-dev, libprotobuf-dev): mtac export (src/deploy).
 find_package(Protobuf REQUIRED)
 find_package(ONNX REQUIRED CONFIG)
+# MuJoCo 2.2.2 (libmujoco-dev): the second engine of the sim-to-sim check (src/mjsim).
+find_package(mujoco REQUIRED CONFIG)
 find_package(Catch2 2 REQUIRED)
 # SHA-256 of input artifacts (core/sha256.h): GNU Nettle.
 find_package(PkgConfig REQUIRED)

@@ -12,7 +12,9 @@
 # web/package-lock.json (scripts/install_web_deps.sh, run by `make deps` after this script).
 # ONNX (libonnx-dev, with protobuf's runtime) builds and checks the graphs of `mtac export`; the
 # runtime that the tests run them with, onnxruntime-node, comes from the npm registry too
-# (tools/onnx_runtime/package-lock.json).
+# (tools/onnx_runtime/package-lock.json). MuJoCo 2.2.2 (libmujoco-dev) is the second engine of
+# the sim-to-sim check (`mtac evaluate --engine mujoco`, docs/simulation.md); its CMake target
+# names /usr/include/libqhull_r, which only libqhull-dev installs.
 set -euo pipefail
 
 packages=(
@@ -30,6 +32,7 @@ packages=(
   gnuplot-nox
   chromium
   libonnx-dev libprotobuf-dev
+  libmujoco-dev libqhull-dev
 )
 # Node.js and npm fetch three.js (scripts/install_web_deps.sh); a machine that has them from
 # elsewhere (NodeSource) keeps its own.

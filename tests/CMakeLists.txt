@@ -19,7 +19,7 @@ function(mtac_add_module_tests module)
                        PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(module core terrain sim env rl policy eval hrl deploy view report stages cli)
+foreach(module core terrain sim mjsim env rl policy eval hrl deploy view report stages cli)
   if(TARGET mtac_${module})
     mtac_add_module_tests(${module} mtac_${module})
   endif()

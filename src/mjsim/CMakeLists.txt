@@ -1,0 +1,6 @@
+#mtac::mjsim : MuJoCo 2.2.2(Debian's libmujoco-dev) as a second engine for the sim-to-sim check
+#(docs / simulation.md, "MuJoCo") : the robot as MJCF generated from mtac 's RobotModel, mtac' s PD
+#law around mj_step.
+add_library(mtac_mjsim STATIC mjcf.cc mujoco_model.cc mujoco_robot.cc)
+    target_link_libraries(mtac_mjsim PUBLIC mtac_core mtac_sim mujoco::mujoco)
+        mtac_warnings(mtac_mjsim)

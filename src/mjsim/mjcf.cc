@@ -1,0 +1,87 @@
+#include "mjsim/mjcf.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+namespace mtac::mjsim {
+namespace {
+
+std::string Num(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string Vec(const sim::Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+
+std::string Pose(const sim::Transform& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return "pos=\"" + Vec(X.translation()) + "\" quat=\"" + Num(q.w()) + " " + Num(q.x()) + " " +
+         Num(q.y()) + " " + Num(q.z()) + "\"";
+}
+
+void WriteBody(const sim::RobotModel& model, int b, const MjcfOptions& options,
+               std::ostringstream& xml, int depth) {
+  const sim::RobotDescription& d = model.description;
+  const sim::BodyDescription& body = d.bodies[b];
+  const std::string indent(2 * depth, ' ');
+  if (body.parent < 0) {
+    xml << indent << "<body name=\"" << body.name << "\" pos=\"0 0 0.6\">\n";
+    xml << indent << "  <freejoint name=\"root\"/>\n";
+  } else {
+    const sim::JointDescription& joint = d.joints[body.joint];
+    xml << indent << "<body name=\"" << body.name << "\" " << Pose(joint.X_PJ) << ">\n";
+    xml << indent << "  <joint name=\"" << joint.name << "\" type=\"hinge\" axis=\""
+        << Vec(joint.axis_J) << "\"/>\n";
+  }
+  const sim::MassProperties& m = body.mass;
+  const sim::Mat3& I = m.I_Bcm_B;
+  xml << indent << "  <inertial pos=\"" << Vec(m.p_BCm_B) << "\" mass=\"" << Num(m.mass_kg)
+      << "\" fullinertia=\"" << Num(I(0, 0)) << " " << Num(I(1, 1)) << " " << Num(I(2, 2)) << " "
+      << Num(I(0, 1)) << " " << Num(I(0, 2)) << " " << Num(I(1, 2)) << "\"/>\n";
+  for (const sim::CollisionShape& s : d.shapes) {
+    if (s.body != b) continue;
+    xml << indent << "  <geom " << Pose(s.X_BS) << " friction=\"" << Num(options.friction)
+        << " 0.005 0.0001\" contype=\"1\" conaffinity=\"0\" ";
+    if (s.kind == sim::CollisionShape::Kind::kSphere)
+      xml << "type=\"sphere\" size=\"" << Num(s.radius_m) << "\"/>\n";
+    else
+      xml << "type=\"capsule\" size=\"" << Num(s.radius_m) << " " << Num(0.5 * s.length_m)
+          << "\"/>\n";
+  }
+  for (int c = 0; c < model.num_bodies(); ++c)
+    if (d.bodies[c].parent == b) WriteBody(model, c, options, xml, depth + 1);
+  xml << indent << "</body>\n";
+}
+
+}  // namespace
+
+std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options) {
+  const sim::SimConfig& cfg = model.config;
+  std::ostringstream xml;
+  xml << "<mujoco model=\"" << model.description.name << "\">\n"
+      << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" "
+         "boundinertia=\"0\"/>\n"
+      << "  <option timestep=\"" << Num(cfg.dt_s) << "\" gravity=\"0 0 " << Num(-cfg.gravity_mps2)
+      << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"100\"/>\n"
+      << "  <size nconmax=\"400\" njmax=\"1600\"/>\n";
+  if (!options.asset_xml.empty()) xml << "  <asset>\n" << options.asset_xml << "  </asset>\n";
+  xml << "  <worldbody>\n";
+  if (options.ground_plane)
+    xml << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" "
+           "conaffinity=\"1\" friction=\""
+        << Num(options.friction) << " 0.005 0.0001\"/>\n";
+  xml << options.terrain_xml;
+  WriteBody(model, 0, options, xml, 2);
+  xml << "  </worldbody>\n  <actuator>\n";
+  for (const sim::JointDescription& joint : model.description.joints)
+    xml << "    <motor name=\"" << joint.name << "\" joint=\"" << joint.name
+        << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << Num(-cfg.torque_limit_Nm) << " "
+        << Num(cfg.torque_limit_Nm) << "\"/>\n";
+  xml << "  </actuator>\n</mujoco>\n";
+  return xml.str();
+}
+
+}  // namespace mtac::mjsim

@@ -1,0 +1,47 @@
+#include "mjsim/mujoco_model.h"
+
+#include <cstring>
+
+#include "core/error.h"
+
+namespace mtac::mjsim {
+
+MujocoModel::MujocoModel(const std::string& xml, const sim::RobotModel& robot,
+                         const std::string& source) {
+  // The MJCF reaches the compiler through a virtual file system: nothing is written to disk.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "mtac_robot.xml";
+  ThrowUnless(mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) == 0,
+              source + ": MuJoCo's virtual file system is full");
+  const int file = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
+  char error[1000] = "";
+  model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  ThrowUnless(model_ != nullptr, source + ": MuJoCo cannot compile the model: " + error);
+  const sim::RobotDescription& d = robot.description;
+  base_body_ = mj_name2id(model_, mjOBJ_BODY, d.bodies[0].name.c_str());
+  ThrowUnless(base_body_ > 0, source + ": no base body " + d.bodies[0].name);
+  for (int dof = 0; dof < robot.num_dofs(); ++dof) {
+    const std::string& joint_name = d.joints[robot.dof_joint[dof]].name;
+    const int j = mj_name2id(model_, mjOBJ_JOINT, joint_name.c_str());
+    const int a = mj_name2id(model_, mjOBJ_ACTUATOR, joint_name.c_str());
+    ThrowUnless(j >= 0 && model_->jnt_type[j] == mjJNT_HINGE && a >= 0,
+                source + ": joint " + joint_name + " is not a hinge with a motor");
+    qpos_of_dof_.push_back(model_->jnt_qposadr[j]);
+    qvel_of_dof_.push_back(model_->jnt_dofadr[j]);
+    actuator_of_dof_.push_back(a);
+  }
+}
+
+MujocoModel::~MujocoModel() {
+  if (model_) mj_deleteModel(model_);
+}
+
+std::shared_ptr<const MujocoModel> BuildMujocoModel(const sim::RobotModel& robot,
+                                                    const std::string& xml) {
+  return std::make_shared<const MujocoModel>(xml, robot, robot.description.source + " (MJCF)");
+}
+
+}  // namespace mtac::mjsim

@@ -1,0 +1,42 @@
+#pragma once
+// A compiled MuJoCo model of mtac's robot (MJCF from mjcf.h) with the maps from mtac's DOF order
+// (config.joint_names) to MuJoCo's joint, qpos, qvel and actuator indices. Constant once built;
+// any number of MujocoRobot instances share one.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "sim/robot_model.h"
+
+namespace mtac::mjsim {
+
+class MujocoModel {
+ public:
+  // Compiles `xml`; an error names `source` and carries MuJoCo's message. Checks that every
+  // joint of `robot` is a hinge of the model with a motor of the same name.
+  MujocoModel(const std::string& xml, const sim::RobotModel& robot, const std::string& source);
+  ~MujocoModel();
+  MujocoModel(const MujocoModel&) = delete;
+  MujocoModel& operator=(const MujocoModel&) = delete;
+
+  const mjModel* get() const { return model_; }
+  int num_dofs() const { return static_cast<int>(qpos_of_dof_.size()); }
+  int qpos_of_dof(int dof) const { return qpos_of_dof_[dof]; }
+  int qvel_of_dof(int dof) const { return qvel_of_dof_[dof]; }
+  int actuator_of_dof(int dof) const { return actuator_of_dof_[dof]; }
+  int base_body() const { return base_body_; }
+
+ private:
+  mjModel* model_ = nullptr;
+  std::vector<int> qpos_of_dof_, qvel_of_dof_, actuator_of_dof_;
+  int base_body_ = 1;
+};
+
+// MakeMjcf(robot, options) compiled.
+std::shared_ptr<const MujocoModel> BuildMujocoModel(const sim::RobotModel& robot,
+                                                    const std::string& xml);
+
+}  // namespace mtac::mjsim

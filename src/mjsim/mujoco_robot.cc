@@ -1,0 +1,70 @@
+#include "mjsim/mujoco_robot.h"
+
+#include <algorithm>
+
+namespace mtac::mjsim {
+
+MujocoRobot::MujocoRobot(std::shared_ptr<const MujocoModel> model, const sim::RobotModel& robot)
+    : model_(std::move(model)), robot_(robot), data_(mj_makeData(model_->get())) {
+  target_rad_.assign(robot_.num_dofs(), 0.0);
+  Reset(sim::Vec3(0, 0, 0.6), Eigen::Quaterniond::Identity());
+}
+
+MujocoRobot::~MujocoRobot() { mj_deleteData(data_); }
+
+void MujocoRobot::Reset(const sim::Vec3& p_GB_G, const Eigen::Quaterniond& q_GB,
+                        const std::vector<double>& joint_pos_rad) {
+  const mjModel* m = model_->get();
+  mj_resetData(m, data_);
+  const int base = m->jnt_qposadr[m->body_jntadr[model_->base_body()]];
+  for (int k = 0; k < 3; ++k) data_->qpos[base + k] = p_GB_G[k];
+  data_->qpos[base + 3] = q_GB.w();
+  data_->qpos[base + 4] = q_GB.x();
+  data_->qpos[base + 5] = q_GB.y();
+  data_->qpos[base + 6] = q_GB.z();
+  for (int dof = 0; dof < robot_.num_dofs(); ++dof) {
+    const double q_default = robot_.default_joint_pos_rad[robot_.dof_joint[dof]];
+    data_->qpos[model_->qpos_of_dof(dof)] = joint_pos_rad.empty() ? q_default : joint_pos_rad[dof];
+    target_rad_[dof] = q_default;
+  }
+  mj_forward(m, data_);
+}
+
+void MujocoRobot::SetAction(const double* action) {
+  for (int dof = 0; dof < robot_.num_dofs(); ++dof)
+    target_rad_[dof] = robot_.default_joint_pos_rad[robot_.dof_joint[dof]] +
+                       robot_.config.action_scale * action[dof];
+}
+
+void MujocoRobot::StepPhysics(int num_steps) {
+  const mjModel* m = model_->get();
+  const sim::SimConfig& cfg = robot_.config;
+  for (int k = 0; k < num_steps; ++k) {
+    for (int dof = 0; dof < robot_.num_dofs(); ++dof) {
+      const double q = data_->qpos[model_->qpos_of_dof(dof)];
+      const double qd = data_->qvel[model_->qvel_of_dof(dof)];
+      double tau = cfg.kp_Nm_per_rad * (target_rad_[dof] - q) - cfg.kd_Nms_per_rad * qd;
+      tau = std::clamp(tau, -cfg.torque_limit_Nm, cfg.torque_limit_Nm);
+      const double vmax = cfg.joint_speed_limit_rad_per_s;
+      if ((qd > vmax && tau > 0.0) || (qd < -vmax && tau < 0.0)) tau = 0.0;
+      data_->ctrl[model_->actuator_of_dof(dof)] = tau;
+    }
+    mj_step(m, data_);
+  }
+}
+
+sim::Vec3 MujocoRobot::p_GB_G() const {
+  const double* x = data_->xpos + 3 * model_->base_body();
+  return sim::Vec3(x[0], x[1], x[2]);
+}
+
+sim::Vec3 MujocoRobot::p_GCm_G() const {
+  const double* c = data_->subtree_com + 3 * model_->base_body();
+  return sim::Vec3(c[0], c[1], c[2]);
+}
+
+double MujocoRobot::joint_pos_rad(int dof) const { return data_->qpos[model_->qpos_of_dof(dof)]; }
+
+double MujocoRobot::total_mass_kg() const { return mj_getTotalmass(model_->get()); }
+
+}  // namespace mtac::mjsim

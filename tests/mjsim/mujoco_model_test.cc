@@ -1,0 +1,107 @@
+// The MuJoCo model generated from mtac's RobotModel is the same robot as the Simbody one: total
+// mass, centre of mass and joint order; standing under PD at the same height.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "mjsim/mjcf.h"
+#include "mjsim/mujoco_model.h"
+#include "mjsim/mujoco_robot.h"
+#include "sim/robot_batch.h"
+#include "sim/robot_model.h"
+#include "terrain/heightfield.h"
+
+namespace mtac::mjsim {
+namespace {
+
+std::shared_ptr<const sim::RobotModel> Anymal() {
+  sim::SimConfig config;
+  config.urdf = std::string(MTAC_SOURCE_DIR) + "/configs/robots/anymal_c.urdf";
+  return std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
+}
+
+// mtac's own centre of mass at the default pose with the base at p (no Simbody).
+sim::Vec3 MtacCentreOfMass(const sim::RobotModel& robot, const sim::Vec3& p) {
+  sim::Transform X_GB0 = sim::Transform::Identity();
+  X_GB0.translation() = p;
+  const auto X_GB = sim::CalcBodyPoses(robot, X_GB0, robot.default_joint_pos_rad);
+  sim::Vec3 sum = sim::Vec3::Zero();
+  double mass = 0.0;
+  for (int b = 0; b < robot.num_bodies(); ++b) {
+    const sim::MassProperties& m = robot.description.bodies[b].mass;
+    sum += m.mass_kg * (X_GB[b] * m.p_BCm_B);
+    mass += m.mass_kg;
+  }
+  return sum / mass;
+}
+
+TEST_CASE("the MuJoCo robot has mtac's mass, centre of mass and joint order", "[mjsim]") {
+  const auto robot = Anymal();
+  const auto model = BuildMujocoModel(*robot, MakeMjcf(*robot));
+  MujocoRobot r(model, *robot);
+  CHECK(r.total_mass_kg() == Approx(robot->description.TotalMass()).epsilon(1e-12));
+  CHECK(r.total_mass_kg() == Approx(52.135).epsilon(1e-4));
+  const sim::Vec3 p(0.3, -0.2, 0.7);
+  r.Reset(p, Eigen::Quaterniond::Identity());
+  CHECK((r.p_GCm_G() - MtacCentreOfMass(*robot, p)).norm() < 1e-9);
+  // DOF order: MuJoCo's joint of DOF d is config.joint_names[d], and each holds its default angle.
+  const mjModel* m = model->get();
+  for (int dof = 0; dof < robot->num_dofs(); ++dof) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, robot->config.joint_names[dof].c_str());
+    REQUIRE(j >= 0);
+    CHECK(m->jnt_qposadr[j] == model->qpos_of_dof(dof));
+    CHECK(r.joint_pos_rad(dof) == robot->config.default_joint_pos_rad[dof]);
+  }
+  // The feet's sphere centres where mtac's kinematics puts them.
+  sim::Transform X_GB0 = sim::Transform::Identity();
+  X_GB0.translation() = p;
+  const auto X_GB = sim::CalcBodyPoses(*robot, X_GB0, robot->default_joint_pos_rad);
+  for (int f = 0; f < robot->num_feet(); ++f) {
+    const sim::ContactPoint& cp = robot->contact_points[robot->feet_point[f]];
+    const sim::Vec3 expected = X_GB[cp.body] * cp.p_BC_B;
+    double nearest = 1e9;
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_type[g] == mjGEOM_SPHERE)
+        nearest = std::min(
+            nearest, (Eigen::Map<const sim::Vec3>(r.data()->geom_xpos + 3 * g) - expected).norm());
+    CHECK(nearest < 1e-9);
+  }
+}
+
+TEST_CASE("standing under PD, the MuJoCo robot settles within 5 mm of the Simbody height",
+          "[mjsim]") {
+  const auto robot = Anymal();
+  MjcfOptions options;
+  options.ground_plane = true;
+  MujocoRobot r(BuildMujocoModel(*robot, MakeMjcf(*robot, options)), *robot);
+  r.Reset(sim::Vec3(0, 0, 0.56), Eigen::Quaterniond::Identity());
+  const int steps = static_cast<int>(2.0 / robot->config.dt_s);
+  r.StepPhysics(steps);
+  terrain::Heightfield flat;
+  flat.nx = flat.ny = 41;
+  flat.cell_size_m = 0.1;
+  flat.origin_x_m = flat.origin_y_m = -2.0;
+  flat.height_m.assign(41 * 41, 0.0f);
+  sim::RobotBatch batch(robot, &flat, 1, 1);
+  sim::InitialState s;
+  s.p_GB_G = sim::Vec3(0, 0, 0.56);
+  batch.SetInitialState(0, s);
+  batch.StepPhysics(steps);
+  const double simbody_z = sim::p_GB_G(batch.data(0)).z();
+  INFO("MuJoCo " << r.p_GB_G().z() << " m, Simbody " << simbody_z << " m");
+  CHECK(std::abs(r.p_GB_G().z() - simbody_z) < 0.005);
+  CHECK(std::abs(r.p_GB_G().x()) < 0.01);
+}
+
+TEST_CASE("an MJCF that MuJoCo cannot compile is an error naming the source and MuJoCo's reason",
+          "[mjsim]") {
+  const auto robot = Anymal();
+  std::string xml = MakeMjcf(*robot);
+  xml.replace(xml.find("type=\"hinge\""), 12, "type=\"hingy\"");
+  CHECK_THROWS_WITH(
+      MujocoModel(xml, *robot, "x.xml"),
+      Catch::Contains("x.xml: MuJoCo cannot compile the model:") && Catch::Contains("hingy"));
+}
+
+}  // namespace
+}  // namespace mtac::mjsim
