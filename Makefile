@@ -84,9 +84,12 @@ evaluate: high-level expert-generalist
 	$(MTAC) evaluate --config configs/sweeps/$(SWEEP).yaml --profile $(PROFILE) \
 	  --out $(EVAL_FILE) --threads $(JOBS) $(STAGE_FLAGS)
 
-# Stage 5: report, tables beside the paper's numbers and plots, in $(REPORT_DIR)/.
+# Stage 5: report, tables beside the paper's numbers and plots, in $(REPORT_DIR)/; a run's
+# conclusions written for the reader (experiments/$(RUN_NAME)/conclusion.md), when there are
+# any, head its README.
+CONCLUSION := $(wildcard experiments/$(RUN_NAME)/conclusion.md)
 report: evaluate
-	$(MTAC) report --in $(EVAL_FILE) --out $(REPORT_DIR) $(STAGE_FLAGS)
+	$(MTAC) report --in $(EVAL_FILE) --out $(REPORT_DIR) $(if $(CONCLUSION),--conclusion $(CONCLUSION),) $(STAGE_FLAGS)
 
 all-experiments: build
 	@$(MAKE) --no-print-directory report

@@ -42,6 +42,9 @@ void AddReportCommand(CLI::App& app) {
       ->add_option("--profiles", o->profiles_dir,
                    "Profile folder, to name the training profile of each policy")
       ->capture_default_str();
+  command->add_option("--conclusion", o->conclusion,
+                      "Markdown written for the reader, put at the top of the README as its "
+                      "\"Conclusion\" (experiments/NAME/conclusion.md)");
   auto force = std::make_shared<bool>(false);
   command->add_flag("--force", *force, "Rewrite the report even when it is up to date");
   command->callback([o, force] {
@@ -52,8 +55,11 @@ void AddReportCommand(CLI::App& app) {
     const OutputLock lock(o->out);
     const std::filesystem::path stamp = o->out / ".fingerprint";
     const auto fingerprint = [&] {
+      // The conclusion joins the fingerprint only when given, so reports without one keep theirs.
+      const std::string conclusion =
+          o->conclusion.empty() ? "" : "conclusion " + Sha256File(o->conclusion) + "\n";
       return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +
-                       InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n");
+                       InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n" + conclusion);
     };
     // The replay pages are not committed (docs/report.md, "Replays"): a report whose README
     // links a missing one is made again.
@@ -70,6 +76,7 @@ void AddReportCommand(CLI::App& app) {
     };
     if (!*force && std::filesystem::is_regular_file(o->in) &&
         std::filesystem::is_regular_file(o->paper) &&
+        (o->conclusion.empty() || std::filesystem::is_regular_file(o->conclusion)) &&
         std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
         stamp_file::ReadAll(stamp) == fingerprint() && replays_present()) {
       std::printf("report: %s is up to date\n", o->out.c_str());

@@ -35,8 +35,16 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
        "policy, terrain, difficulty and velocity ("
     << Code(options.paper.string())
     << "). Time to finish is the mean over successful trials; falls count the trials that ended "
-       "in a fall; distance is the mean forward progress from the start line.\n\n"
-    << "## Tables\n\n";
+       "in a fall; distance is the mean forward progress from the start line.\n\n";
+  if (!options.conclusion_file.empty()) {
+    std::string text = options.conclusion;
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    s << "## Conclusion\n\n"
+      << "*Written for the reader from the tables below and docs/findings.md ("
+      << Code(options.conclusion_file.string()) << "); everything after it is generated.*\n\n"
+      << text << "\n\n";
+  }
+  s << "## Tables\n\n";
   for (const auto& r : reports) {
     s << "### " << r.table.caption << "\n\n" << ToMarkdown(r.table) << "\n";
     if (r.type == eval::kTestMapType)

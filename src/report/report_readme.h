@@ -19,6 +19,8 @@ namespace mtac::report {
 // the profiles folder policies were matched against.
 struct ReadmeSources {
   std::filesystem::path in, out, paper, profiles_dir;
+  std::filesystem::path conclusion_file;  // empty: no "Conclusion" section
+  std::string conclusion;                 // its Markdown
 };
 
 std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,

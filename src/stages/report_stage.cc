@@ -1,5 +1,7 @@
 #include "stages/report_stage.h"
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -26,6 +28,19 @@ namespace mtac::stages {
 ReportSummary RunReport(const ReportOptions& options) {
   // Read and check every input before writing anything.
   const eval::PaperResults paper = eval::LoadPaperResults(options.paper);
+  std::string conclusion;
+  if (!options.conclusion.empty()) {
+    std::error_code ec;
+    ThrowUnless(std::filesystem::is_regular_file(options.conclusion, ec),
+                options.conclusion.string() + ": file not found; expected a Markdown file");
+    std::ifstream in(options.conclusion);
+    ThrowUnless(in.good(), options.conclusion.string() + ": cannot open file");
+    std::stringstream text;
+    text << in.rdbuf();
+    conclusion = text.str();
+    ThrowUnless(conclusion.find_first_not_of(" \n\t") != std::string::npos,
+                options.conclusion.string() + ": empty; expected the report's conclusions");
+  }
   const report::Evaluation e = report::ReadEvaluation(options.in);
   const std::vector<report::Cell> cells = report::GroupCells(e);
   const std::vector<std::string> terrains = report::TerrainOrder(cells);
@@ -109,7 +124,8 @@ ReportSummary RunReport(const ReportOptions& options) {
   }
   const report::ReplayPlan replays = WriteReplayMedia(
       options.in, options.out, report::PlanReplays(e, terrains), summary.files, inputs.notes);
-  const report::ReadmeSources sources{options.in, options.out, options.paper, options.profiles_dir};
+  const report::ReadmeSources sources{options.in,           options.out,        options.paper,
+                                      options.profiles_dir, options.conclusion, conclusion};
   write("README.md", report::ReportReadme(sources, e, cells, reports, figures, replays, inputs,
                                           have_curves, paper));
   summary.notes = inputs.notes;

@@ -21,6 +21,9 @@ struct ReportOptions {
   std::filesystem::path out;  // reports/NAME/
   std::filesystem::path paper = "configs/paper_results.yaml";
   std::filesystem::path profiles_dir = "configs/profiles";  // to name each policy's profile
+  // A Markdown file of conclusions written for the reader (empty: none): its text becomes the
+  // README's "Conclusion" section, before the tables, verbatim.
+  std::filesystem::path conclusion;
 };
 
 struct ReportSummary {

@@ -127,3 +127,35 @@ TEST_CASE("a finished run is extended under a schedule that changes only later i
                    "iteration 2") != std::string::npos);
   CHECK(again.find("at iteration 4") != std::string::npos);
 }
+
+TEST_CASE("a report's conclusion heads its README and editing it re-runs only the report",
+          "[cli][skipping][report]") {
+  Pipeline p;
+  p.Terrain();
+  p.Rows();
+  p.Train();
+  p.Evaluate();
+  p.Report();
+  const std::string plain = mtac::testing::ReadText(p.dir / "reports/tiny/README.md");
+  CHECK(plain.find("## Conclusion") == std::string::npos);
+  mtac::testing::WriteText(p.dir / "conclusion.md", "The tiny policy **finishes nothing**.\n");
+  const std::string with =
+      "report --in artifacts/eval/tiny.h5 --out reports/tiny --conclusion "
+      "conclusion.md";
+  CHECK_FALSE(UpToDate(p.Run(with)));
+  const std::string readme = mtac::testing::ReadText(p.dir / "reports/tiny/README.md");
+  const size_t conclusion = readme.find("## Conclusion\n");
+  REQUIRE(conclusion != std::string::npos);
+  CHECK(readme.find("The tiny policy **finishes nothing**.", conclusion) <
+        readme.find("## Tables"));
+  CHECK(UpToDate(p.Run(with)));
+  CHECK(UpToDate(p.Evaluate()));
+  mtac::testing::WriteText(p.dir / "conclusion.md", "Revised.\n");
+  CHECK_FALSE(UpToDate(p.Run(with)));
+  CHECK(mtac::testing::ReadText(p.dir / "reports/tiny/README.md").find("Revised.") !=
+        std::string::npos);
+  // Without it again: the report is made again, with no conclusion.
+  CHECK_FALSE(UpToDate(p.Report()));
+  CHECK(mtac::testing::ReadText(p.dir / "reports/tiny/README.md").find("## Conclusion") ==
+        std::string::npos);
+}
