@@ -8,8 +8,8 @@
 // semi-implicit Euler integrator, with the elliptic friction cone and impratio 100 (as MuJoCo
 // Menagerie's ANYmal C scene: with the default pyramidal cone and impratio 1 the standing robot's
 // feet creep apart under the legs' sustained tangential load and the base sinks 34 mm in 2 s;
-// with these it stands within 0.5 mm of the Simbody height, tests/mjsim). Joints and motors are in body order (MuJoCo's tree order);
-// MujocoModel maps mtac's DOF order onto them.
+// with these it stands within 0.5 mm of the Simbody height, tests/mjsim). Joints and motors are in
+// body order (MuJoCo's tree order); MujocoModel maps mtac's DOF order onto them.
 
 #include <string>
 

@@ -1,5 +1,6 @@
 #include "mjsim/mujoco_model.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/error.h"
@@ -7,7 +8,8 @@
 namespace mtac::mjsim {
 
 MujocoModel::MujocoModel(const std::string& xml, const sim::RobotModel& robot,
-                         const std::string& source) {
+                         const std::string& source,
+                         const std::vector<HeightFieldData>& height_fields) {
   // The MJCF reaches the compiler through a virtual file system: nothing is written to disk.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -20,6 +22,16 @@ MujocoModel::MujocoModel(const std::string& xml, const sim::RobotModel& robot,
   model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
   ThrowUnless(model_ != nullptr, source + ": MuJoCo cannot compile the model: " + error);
+  for (const HeightFieldData& h : height_fields) {
+    const int id = mj_name2id(model_, mjOBJ_HFIELD, h.name.c_str());
+    if (id < 0 || model_->hfield_nrow[id] != h.nrow || model_->hfield_ncol[id] != h.ncol) {
+      mj_deleteModel(model_);
+      throw Error(source + ": no " + std::to_string(h.nrow) + " x " + std::to_string(h.ncol) +
+                  " height field " + h.name);
+    }
+    std::copy(h.normalized.begin(), h.normalized.end(),
+              model_->hfield_data + model_->hfield_adr[id]);
+  }
   const sim::RobotDescription& d = robot.description;
   base_body_ = mj_name2id(model_, mjOBJ_BODY, d.bodies[0].name.c_str());
   ThrowUnless(base_body_ > 0, source + ": no base body " + d.bodies[0].name);
@@ -39,9 +51,11 @@ MujocoModel::~MujocoModel() {
   if (model_) mj_deleteModel(model_);
 }
 
-std::shared_ptr<const MujocoModel> BuildMujocoModel(const sim::RobotModel& robot,
-                                                    const std::string& xml) {
-  return std::make_shared<const MujocoModel>(xml, robot, robot.description.source + " (MJCF)");
+std::shared_ptr<const MujocoModel> BuildMujocoModel(
+    const sim::RobotModel& robot, const std::string& xml,
+    const std::vector<HeightFieldData>& height_fields) {
+  return std::make_shared<const MujocoModel>(xml, robot, robot.description.source + " (MJCF)",
+                                             height_fields);
 }
 
 }  // namespace mtac::mjsim

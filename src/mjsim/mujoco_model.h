@@ -9,6 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "mjsim/mjcf_terrain.h"
 #include "sim/robot_model.h"
 
 namespace mtac::mjsim {
@@ -16,8 +17,10 @@ namespace mtac::mjsim {
 class MujocoModel {
  public:
   // Compiles `xml`; an error names `source` and carries MuJoCo's message. Checks that every
-  // joint of `robot` is a hinge of the model with a motor of the same name.
-  MujocoModel(const std::string& xml, const sim::RobotModel& robot, const std::string& source);
+  // joint of `robot` is a hinge of the model with a motor of the same name. `height_fields` are
+  // written into the compiled model's height fields of the same names and sizes.
+  MujocoModel(const std::string& xml, const sim::RobotModel& robot, const std::string& source,
+              const std::vector<HeightFieldData>& height_fields = {});
   ~MujocoModel();
   MujocoModel(const MujocoModel&) = delete;
   MujocoModel& operator=(const MujocoModel&) = delete;
@@ -36,7 +39,8 @@ class MujocoModel {
 };
 
 // MakeMjcf(robot, options) compiled.
-std::shared_ptr<const MujocoModel> BuildMujocoModel(const sim::RobotModel& robot,
-                                                    const std::string& xml);
+std::shared_ptr<const MujocoModel> BuildMujocoModel(
+    const sim::RobotModel& robot, const std::string& xml,
+    const std::vector<HeightFieldData>& height_fields = {});
 
 }  // namespace mtac::mjsim

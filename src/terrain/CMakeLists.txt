@@ -4,6 +4,7 @@ add_library(mtac_terrain STATIC
   generators.cc
   heightfield.cc
   layouts.cc
+  mesh_raster.cc
   picture.cc
   terrain_config.cc
   terrain_file.cc

@@ -5,11 +5,14 @@
 #include <memory>
 
 #include "mjsim/mjcf.h"
+#include "mjsim/mjcf_terrain.h"
 #include "mjsim/mujoco_model.h"
 #include "mjsim/mujoco_robot.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
+#include "terrain/collision_mesh.h"
 #include "terrain/heightfield.h"
+#include "terrain/mesh_raster.h"
 
 namespace mtac::mjsim {
 namespace {
@@ -101,6 +104,64 @@ TEST_CASE("an MJCF that MuJoCo cannot compile is an error naming the source and 
   CHECK_THROWS_WITH(
       MujocoModel(xml, *robot, "x.xml"),
       Catch::Contains("x.xml: MuJoCo cannot compile the model:") && Catch::Contains("hingy"));
+}
+
+}  // namespace
+}  // namespace mtac::mjsim
+
+namespace mtac::mjsim {
+namespace {
+
+TEST_CASE("dropped onto a stair edge, the MuJoCo robot rests on the upper step as in Simbody",
+          "[mjsim]") {
+  const auto robot = Anymal();
+  // As sim/standing_test: a 0.1 m step up at x = 0.3 (2 cm cells), the front feet (x = 0.45)
+  // above it; MuJoCo's terrain is the collision mesh sampled every 5 mm.
+  terrain::Heightfield field;
+  field.nx = 151, field.ny = 81, field.cell_size_m = 0.02;
+  field.origin_x_m = -1.5, field.origin_y_m = -0.8;
+  field.height_m.resize(151 * 81);
+  for (int ix = 0; ix < field.nx; ++ix)
+    for (int iy = 0; iy < field.ny; ++iy)
+      field.at(ix, iy) = field.origin_x_m + ix * 0.02 > 0.3 ? 0.1f : 0.0f;
+  const terrain::CollisionMesh mesh = terrain::BuildCollisionMesh(field, 0.75, 0.1);
+  const terrain::Heightfield fine =
+      terrain::RasterizeCollisionMesh(mesh, -1.5, -0.8, 1.5, 0.8, 0.005);
+  const MujocoTerrain t = MakeHeightFieldTerrain(fine, 1.0);
+  MjcfOptions options;
+  options.asset_xml = t.asset_xml;
+  options.terrain_xml = t.worldbody_xml;
+  const auto model = BuildMujocoModel(*robot, MakeMjcf(*robot, options), {t.data});
+  MujocoRobot r(model, *robot);
+  const sim::Vec3 p0(0, 0, 0.62);
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(-std::atan2(0.1, 0.92), sim::Vec3::UnitY()));
+  r.Reset(p0, q0);
+  sim::RobotBatch batch(robot, &field, 1, 1);
+  sim::InitialState s;
+  s.p_GB_G = p0;
+  s.q_GB = q0;
+  batch.SetInitialState(0, s);
+  // Both rock fore and aft in the legs' lightly damped PD mode (Kd 2), in step: 5 s.
+  const int steps = static_cast<int>(5.0 / robot->config.dt_s);
+  r.StepPhysics(steps);
+  batch.StepPhysics(steps);
+  const sim::RobotData& d = batch.data(0);
+  INFO("MuJoCo base " << r.p_GB_G().transpose() << ", Simbody " << sim::p_GB_G(d).transpose());
+  CHECK(std::abs(r.p_GB_G().x() - sim::p_GB_G(d).x()) < 0.01);
+  CHECK(std::abs(r.p_GB_G().z() - sim::p_GB_G(d).z()) < 0.003);
+  double speed = 0.0;
+  for (int k = 0; k < 3; ++k) speed = std::max(speed, std::abs(r.data()->qvel[k]));
+  CHECK(speed < 0.015);
+  // The front feet stand on the upper step, the hind feet on the lower ground.
+  int front_up = 0, hind_down = 0;
+  for (int g = 0; g < model->get()->ngeom; ++g) {
+    if (model->get()->geom_type[g] != mjGEOM_SPHERE) continue;
+    const double x = r.data()->geom_xpos[3 * g], z = r.data()->geom_xpos[3 * g + 2];
+    front_up += x > 0.32 && std::abs(z - (0.1 + 0.03)) < 0.004;
+    hind_down += x < 0.0 && std::abs(z - 0.03) < 0.004;
+  }
+  CHECK(front_up == 2);
+  CHECK(hind_down == 2);
 }
 
 }  // namespace
