@@ -74,8 +74,7 @@ onnx::ModelProto MakeMlpModel(const rl::Mlp& mlp, const float* params,
     const bool last = l + 1 == shape.num_layers();
     const bool activated = !last && shape.activation != rl::Activation::kIdentity;
     const std::string z = last ? output_name : "layer_" + std::to_string(l) + ".linear";
-    onnx::NodeProto& gemm = AddNode(graph, "Gemm", {x, w, b}, z);
-    (void)gemm;  // alpha = beta = 1, transA = transB = 0: ONNX's defaults
+    AddNode(graph, "Gemm", {x, w, b}, z);  // alpha = beta = 1, transA = transB = 0: defaults
     x = z;
     if (!activated) continue;
     const std::string a = "layer_" + std::to_string(l) + ".activation";
