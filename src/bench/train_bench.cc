@@ -98,6 +98,11 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
     return wall > 0.0 ? profile.thread(threads) / (wall * options.threads) : 0.0;
   };
   const double physics_efficiency = efficiency(Phase::kPhysics, Phase::kPhysicsThreads);
+  // Mean over slowest worker thread time: the load balance of the robots' chunks, whatever the
+  // machine's load (thread time does not count waiting for a core).
+  const double slowest = profile.thread(Phase::kPhysicsSlowestWorker);
+  const double physics_balance =
+      slowest > 0.0 ? profile.thread(Phase::kPhysicsThreads) / (options.threads * slowest) : 0.0;
   const double gradient_efficiency = efficiency(Phase::kGradient, Phase::kGradientThreads);
   if (options.json) {
     std::printf("{\"name\": \"%s\", \"num_envs\": %d, \"threads\": %d, \"iterations\": %d, ",
@@ -106,8 +111,9 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
     for (size_t i = 0; i < rows.size(); ++i)
       std::printf("%s\"%s\": %.3f", i ? ", " : "", rows[i].name.c_str(), rows[i].ms);
     std::printf(
-        "}, \"physics_parallel_efficiency\": %.4f, \"gradient_parallel_efficiency\": %.4f, ",
-        physics_efficiency, gradient_efficiency);
+        "}, \"physics_parallel_efficiency\": %.4f, \"physics_load_balance\": %.4f, "
+        "\"gradient_parallel_efficiency\": %.4f, ",
+        physics_efficiency, physics_balance, gradient_efficiency);
     std::printf("\"contact_work\": %s}\n", ToJson(contact).c_str());
     return 0;
   }
@@ -129,8 +135,8 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
       "section's thread time.\n");
   std::printf(
       "Parallel efficiency (thread time / (wall time x threads)): physics %.2f, minibatch "
-      "gradients %.2f.\n",
-      physics_efficiency, gradient_efficiency);
+      "gradients %.2f. Physics load balance (mean / slowest worker thread time): %.2f.\n",
+      physics_efficiency, gradient_efficiency, physics_balance);
   std::printf("Contact work per physics step: %s.\n", ToText(contact).c_str());
   return 0;
 }

@@ -26,6 +26,8 @@ std::string_view PhaseName(Phase phase) {
       return "physics, thread time";
     case Phase::kContactGeometry:
       return "contact geometry";
+    case Phase::kPhysicsSlowestWorker:
+      return "physics, slowest worker";
     case Phase::kGradientThreads:
       return "gradients, thread time";
     case Phase::kForward:

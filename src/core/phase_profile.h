@@ -29,12 +29,13 @@ enum class Phase : int {
   kGradient,   // the minibatch gradients (parallel over work shards)
   kOptimizer,  // shard reduction, KL-adaptive rate, gradient clip, Adam
   // Inside parallel sections (thread_s).
-  kPhysicsThreads,   // all of the physics section's thread time
-  kContactGeometry,  // of which: terrain queries for the touching points
-  kGradientThreads,  // all of the gradient section's thread time
-  kForward,          // of which: actor and critic forward passes
-  kLoss,             // of which: per-sample surrogate, value and KL terms
-  kBackward,         // of which: back-propagation
+  kPhysicsThreads,        // all of the physics section's thread time
+  kContactGeometry,       // of which: terrain queries for the touching points
+  kPhysicsSlowestWorker,  // per physics section, the largest thread time of one worker (summed)
+  kGradientThreads,       // all of the gradient section's thread time
+  kForward,               // of which: actor and critic forward passes
+  kLoss,                  // of which: per-sample surrogate, value and KL terms
+  kBackward,              // of which: back-propagation
   kCount
 };
 inline constexpr int kNumPhases = static_cast<int>(Phase::kCount);

@@ -1,5 +1,7 @@
 #include "sim/robot_batch.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -11,7 +13,6 @@ namespace mtac::sim {
 
 struct RobotBatch::Worker {
   std::vector<std::unique_ptr<SimbodyInstance>> instances;  // one per added mass in use
-  std::vector<SimbodyInstance*> robot_instance;             // per robot of this chunk
   StepScratch scratch;
   double physics_s = 0.0;  // thread time, while a profile is attached
   double contact_geometry_s = 0.0;
@@ -31,15 +32,11 @@ RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::H
   active_.assign(num_robots, 1);
   num_active_ = num_robots;
   active_list_.reserve(num_robots);
-  const int threads = pool_.num_threads();
-  for (int w = 0; w <= threads; ++w)
-    chunk_begin_.push_back(static_cast<int>(static_cast<long>(num_robots) * w / threads));
-  for (int w = 0; w < threads; ++w) {
+  for (int w = 0; w < pool_.num_threads(); ++w) {
     auto worker = std::make_unique<Worker>();
     worker->scratch = MakeStepScratch(*model_);
     workers_.push_back(std::move(worker));
-    SimbodyInstance& base = InstanceFor(*workers_.back(), 0.0);
-    workers_.back()->robot_instance.assign(chunk_begin_[w + 1] - chunk_begin_[w], &base);
+    InstanceFor(*workers_.back(), 0.0);
   }
 }
 
@@ -67,49 +64,47 @@ void RobotBatch::set_phase_profile(PhaseProfile* profile) {
 void RobotBatch::StepPhysics(int num_steps) {
   RunPhysics(num_steps);
   if (!profile_) return;
+  double slowest = 0.0;
   for (auto& worker : workers_) {
+    slowest = std::max(slowest, worker->physics_s);
     profile_->thread(Phase::kPhysicsThreads) += worker->physics_s;
     profile_->thread(Phase::kContactGeometry) += worker->contact_geometry_s;
     worker->physics_s = worker->contact_geometry_s = 0.0;
   }
+  profile_->thread(Phase::kPhysicsSlowestWorker) += slowest;
 }
 
 void RobotBatch::RunPhysics(int num_steps) {
-  if (num_active_ == num_robots()) {
-    auto job = [&](int w) {
-      Worker& worker = *workers_[w];
-      const ScopedThreadTime timer(profile_ ? &worker.physics_s : nullptr);
-      for (int i = chunk_begin_[w]; i < chunk_begin_[w + 1]; ++i) {
-        SimbodyInstance& inst = *worker.robot_instance[i - chunk_begin_[w]];
-        for (int k = 0; k < num_steps; ++k)
-          StepRobot(*model_, *surface_, inst, worker.scratch, data_[i]);
-      }
-    };
-    pool_.ParallelFor(pool_.num_threads(), job);
-    return;
+  // Robots are dealt to the workers in small blocks as they free up (a robot's cost varies with
+  // its contacts: static halves left one worker waiting 6-8 % of the time). A robot's result does
+  // not depend on which worker steps it: every worker holds an instance for every added mass in
+  // use (built here, before the threads run), and a step reads nothing else of the instance.
+  const bool all = num_active_ == num_robots();
+  if (!all) {
+    active_list_.clear();
+    for (int i = 0; i < num_robots(); ++i)
+      if (active_[i]) active_list_.push_back(i);
   }
-  // Some robots are inactive: share the active ones evenly. A worker steps a robot of another
-  // chunk with its own instance for that robot's added mass, built here, before the threads run.
-  active_list_.clear();
-  for (int i = 0; i < num_robots(); ++i)
-    if (active_[i]) active_list_.push_back(i);
   if (!instances_ready_) {
     for (auto& worker : workers_)
       for (const RobotData& d : data_) InstanceFor(*worker, d.added_base_mass_kg);
     instances_ready_ = true;
   }
-  const long m = static_cast<long>(active_list_.size());
-  const int threads = pool_.num_threads();
+  const int n = all ? num_robots() : static_cast<int>(active_list_.size());
+  constexpr int kBlock = 4;
+  std::atomic<int> next{0};
   auto job = [&](int w) {
     Worker& worker = *workers_[w];
     const ScopedThreadTime timer(profile_ ? &worker.physics_s : nullptr);
-    for (long a = m * w / threads; a < m * (w + 1) / threads; ++a) {
-      RobotData& d = data_[active_list_[a]];
-      SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);  // exists: found only
-      for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *surface_, inst, worker.scratch, d);
-    }
+    for (int b = next.fetch_add(kBlock, std::memory_order_relaxed); b < n;
+         b = next.fetch_add(kBlock, std::memory_order_relaxed))
+      for (int a = b; a < std::min(n, b + kBlock); ++a) {
+        RobotData& d = data_[all ? a : active_list_[a]];
+        SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);  // exists: found only
+        for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *surface_, inst, worker.scratch, d);
+      }
   };
-  pool_.ParallelFor(threads, job);
+  pool_.ParallelFor(pool_.num_threads(), job);
 }
 
 void RobotBatch::SetActive(int robot, bool active) {
@@ -138,9 +133,6 @@ void RobotBatch::SetAddedBaseMass(int robot, double added_mass_kg) {
   ThrowUnless(quantised > -model_->description.bodies[0].mass.mass_kg,
               "sim batch: added base mass " + std::to_string(added_mass_kg) +
                   " kg leaves the base without mass");
-  int w = 0;
-  while (robot >= chunk_begin_[w + 1]) ++w;
-  workers_[w]->robot_instance[robot - chunk_begin_[w]] = &InstanceFor(*workers_[w], quantised);
   data_[robot].added_base_mass_kg = quantised;
   data_[robot].delassus_age = 1 << 30;
   instances_ready_ = false;

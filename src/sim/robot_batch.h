@@ -94,8 +94,7 @@ class RobotBatch {
   std::unique_ptr<const TerrainSurface> surface_;
   std::vector<RobotData> data_;
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<int> chunk_begin_;  // robots [chunk_begin_[w], chunk_begin_[w + 1]) on worker w
-  std::vector<uint8_t> active_;   // per robot
+  std::vector<uint8_t> active_;  // per robot
   int num_active_ = 0;
   std::vector<int> active_list_;  // scratch: the active robots, rebuilt by StepPhysics
   bool instances_ready_ = false;  // every worker has an instance for every added mass in use
