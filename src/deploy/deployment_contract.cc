@@ -52,6 +52,7 @@ class Lookup {
     return out;
   }
   std::vector<std::string> Names(const std::string& key) const { return Split(Text(key)); }
+  const std::string& source() const { return source_; }
 
  private:
   double ParseReal(const std::string& key, const std::string& text) const {
@@ -148,47 +149,95 @@ DeploymentContract MakeContract(const policy::TrainExpertConfig& config, int obs
   return c;
 }
 
-KeyValues ToKeyValues(const DeploymentContract& c) {
-  std::vector<std::string> term_names;
-  std::vector<double> term_sizes;
-  for (const auto& t : c.observation_terms)
-    term_names.push_back(t.name), term_sizes.push_back(t.size);
-  KeyValues kv = {
-      {"mtac_contract_version", std::to_string(kContractVersion)},
-      {"policy_name", c.policy_name},
-      {"policy_kind", c.policy_kind},
-      {"policy_fingerprint", c.policy_fingerprint},
-      {"policy_iteration", std::to_string(c.policy_iteration)},
-      {"mtac_version", c.mtac_version},
-      {"input_name", c.input_name},
-      {"output_name", c.output_name},
-      {"observation_size", std::to_string(c.observation_size)},
-      {"action_size", std::to_string(c.action_size)},
-      {"joint_names", JoinNames(c.joint_names), true},
-      {"default_joint_pos_rad", JoinNumbers(c.default_joint_pos_rad), true},
-      {"joint_stiffness_Nm_per_rad", JoinNumbers(c.joint_stiffness_Nm_per_rad), true},
-      {"joint_damping_Nms_per_rad", JoinNumbers(c.joint_damping_Nms_per_rad), true},
-      {"torque_limit_Nm", Number(c.torque_limit_Nm)},
-      {"joint_speed_limit_rad_per_s", Number(c.joint_speed_limit_rad_per_s)},
-      {"action_scale", Number(c.action_scale)},
-      {"action_clip", Number(c.action_clip)},
-      {"observation_names", JoinNames(term_names), true},
-      {"observation_sizes", JoinNumbers(term_sizes), true},
-      {"observation_scale", JoinNumbers(c.observation_scale), true},
-      {"observation_clip", Number(c.observation_clip)},
-      {"command_names", JoinNames(c.command_names), true},
-      {"command_scale", JoinNumbers(c.command_scale), true},
-      {"control_period_s", Number(c.control_period_s)},
-      {"physics_dt_s", Number(c.physics_dt_s)},
-      {"decimation", std::to_string(c.decimation)},
-  };
-  if (!c.height_points_x_m.empty()) {
-    kv.push_back({"height_points_x_m", JoinNumbers(c.height_points_x_m), true});
-    kv.push_back({"height_points_y_m", JoinNumbers(c.height_points_y_m), true});
-    kv.push_back({"height_base_offset_m", Number(c.height_base_offset_m)});
-    kv.push_back({"height_clip_m", Number(c.height_clip_m)});
+namespace {
+
+// The contract's keys, in metadata order, each once: ToKeyValues writes them and FromKeyValues
+// reads them through the same list. The observation terms are two keys (names, sizes); the
+// height-scan keys exist only for a policy with a height_scan term.
+template <class C, class V>
+void VisitContract(C& c, V& v) {
+  v("policy_name", c.policy_name);
+  v("policy_kind", c.policy_kind);
+  v("policy_fingerprint", c.policy_fingerprint);
+  v("policy_iteration", c.policy_iteration);
+  v("mtac_version", c.mtac_version);
+  v("input_name", c.input_name);
+  v("output_name", c.output_name);
+  v("observation_size", c.observation_size);
+  v("action_size", c.action_size);
+  v("joint_names", c.joint_names);
+  v("default_joint_pos_rad", c.default_joint_pos_rad);
+  v("joint_stiffness_Nm_per_rad", c.joint_stiffness_Nm_per_rad);
+  v("joint_damping_Nms_per_rad", c.joint_damping_Nms_per_rad);
+  v("torque_limit_Nm", c.torque_limit_Nm);
+  v("joint_speed_limit_rad_per_s", c.joint_speed_limit_rad_per_s);
+  v("action_scale", c.action_scale);
+  v("action_clip", c.action_clip);
+  v.Terms("observation_names", "observation_sizes", c.observation_terms);
+  v("observation_scale", c.observation_scale);
+  v("observation_clip", c.observation_clip);
+  v("command_names", c.command_names);
+  v("command_scale", c.command_scale);
+  v("control_period_s", c.control_period_s);
+  v("physics_dt_s", c.physics_dt_s);
+  v("decimation", c.decimation);
+  bool heights = false;
+  for (const auto& t : c.observation_terms) heights |= t.name == "height_scan";
+  if (!heights) return;
+  v("height_points_x_m", c.height_points_x_m);
+  v("height_points_y_m", c.height_points_y_m);
+  v("height_base_offset_m", c.height_base_offset_m);
+  v("height_clip_m", c.height_clip_m);
+}
+
+struct Writer {
+  KeyValues kv;
+  void operator()(const char* key, const std::string& v) { kv.push_back({key, v}); }
+  void operator()(const char* key, int64_t v) { kv.push_back({key, std::to_string(v)}); }
+  void operator()(const char* key, int v) { kv.push_back({key, std::to_string(v)}); }
+  void operator()(const char* key, double v) { kv.push_back({key, Number(v)}); }
+  void operator()(const char* key, const std::vector<double>& v) {
+    kv.push_back({key, JoinNumbers(v), true});
   }
-  return kv;
+  void operator()(const char* key, const std::vector<std::string>& v) {
+    kv.push_back({key, JoinNames(v), true});
+  }
+  void Terms(const char* names_key, const char* sizes_key,
+             const std::vector<ObservationTerm>& terms) {
+    std::vector<std::string> names;
+    std::vector<double> sizes;
+    for (const auto& t : terms) names.push_back(t.name), sizes.push_back(t.size);
+    (*this)(names_key, names);
+    (*this)(sizes_key, sizes);
+  }
+};
+
+struct Reader {
+  const Lookup& k;
+  void operator()(const char* key, std::string& v) { v = k.Text(key); }
+  void operator()(const char* key, int64_t& v) { v = k.Integer(key); }
+  void operator()(const char* key, int& v) { v = static_cast<int>(k.Integer(key)); }
+  void operator()(const char* key, double& v) { v = k.Real(key); }
+  void operator()(const char* key, std::vector<double>& v) { v = k.Reals(key); }
+  void operator()(const char* key, std::vector<std::string>& v) { v = k.Names(key); }
+  void Terms(const char* names_key, const char* sizes_key, std::vector<ObservationTerm>& terms) {
+    const auto names = k.Names(names_key);
+    const auto sizes = k.Reals(sizes_key);
+    ThrowUnless(names.size() == sizes.size(), k.source() + ": metadata keys " + names_key +
+                                                  " and " + sizes_key + " differ in length");
+    terms.clear();
+    for (size_t i = 0; i < names.size(); ++i)
+      terms.push_back({names[i], static_cast<int>(sizes[i])});
+  }
+};
+
+}  // namespace
+
+KeyValues ToKeyValues(const DeploymentContract& c) {
+  Writer w;
+  w.kv.push_back({"mtac_contract_version", std::to_string(kContractVersion)});
+  VisitContract(c, w);
+  return w.kv;
 }
 
 DeploymentContract FromKeyValues(const KeyValues& values, const std::string& source) {
@@ -197,43 +246,8 @@ DeploymentContract FromKeyValues(const KeyValues& values, const std::string& sou
               source + ": metadata key mtac_contract_version: expected " +
                   std::to_string(kContractVersion) + ", got " + k.Text("mtac_contract_version"));
   DeploymentContract c;
-  c.policy_name = k.Text("policy_name");
-  c.policy_kind = k.Text("policy_kind");
-  c.policy_fingerprint = k.Text("policy_fingerprint");
-  c.policy_iteration = k.Integer("policy_iteration");
-  c.mtac_version = k.Text("mtac_version");
-  c.input_name = k.Text("input_name");
-  c.output_name = k.Text("output_name");
-  c.observation_size = static_cast<int>(k.Integer("observation_size"));
-  c.action_size = static_cast<int>(k.Integer("action_size"));
-  c.joint_names = k.Names("joint_names");
-  c.default_joint_pos_rad = k.Reals("default_joint_pos_rad");
-  c.joint_stiffness_Nm_per_rad = k.Reals("joint_stiffness_Nm_per_rad");
-  c.joint_damping_Nms_per_rad = k.Reals("joint_damping_Nms_per_rad");
-  c.torque_limit_Nm = k.Real("torque_limit_Nm");
-  c.joint_speed_limit_rad_per_s = k.Real("joint_speed_limit_rad_per_s");
-  c.action_scale = k.Real("action_scale");
-  c.action_clip = k.Real("action_clip");
-  const auto names = k.Names("observation_names");
-  const auto sizes = k.Reals("observation_sizes");
-  ThrowUnless(names.size() == sizes.size(),
-              source + ": metadata keys observation_names and observation_sizes differ in length");
-  for (size_t i = 0; i < names.size(); ++i)
-    c.observation_terms.push_back({names[i], static_cast<int>(sizes[i])});
-  c.observation_scale = k.Reals("observation_scale");
-  c.observation_clip = k.Real("observation_clip");
-  c.command_names = k.Names("command_names");
-  c.command_scale = k.Reals("command_scale");
-  c.control_period_s = k.Real("control_period_s");
-  c.physics_dt_s = k.Real("physics_dt_s");
-  c.decimation = static_cast<int>(k.Integer("decimation"));
-  for (const auto& t : c.observation_terms)
-    if (t.name == "height_scan") {
-      c.height_points_x_m = k.Reals("height_points_x_m");
-      c.height_points_y_m = k.Reals("height_points_y_m");
-      c.height_base_offset_m = k.Real("height_base_offset_m");
-      c.height_clip_m = k.Real("height_clip_m");
-    }
+  Reader r{k};
+  VisitContract(c, r);
   return c;
 }
 
