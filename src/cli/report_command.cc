@@ -11,6 +11,7 @@
 #include "core/provenance.h"
 #include "core/sha256.h"
 #include "stages/report_stage.h"
+#include "view/web_assets.h"
 
 namespace mtac::cli {
 namespace {
@@ -61,8 +62,10 @@ void AddReportCommand(CLI::App& app) {
       return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +
                        InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n" + conclusion);
     };
-    // The replay pages are not committed (docs/report.md, "Replays"): a report whose README
-    // links a missing one is made again.
+    // The replay pages are not committed (docs/report.md, "Replays"): a report that is up to
+    // date but for missing pages gets those pages back and nothing else, so that its committed
+    // README, tables and figures stay byte for byte; without three.js it is made again, which
+    // drops the links.
     const auto replays_present = [&] {
       const std::string readme = stamp_file::ReadAll(o->out / "README.md");
       for (size_t at = readme.find("](replays/"); at != std::string::npos;
@@ -74,11 +77,21 @@ void AddReportCommand(CLI::App& app) {
       }
       return true;
     };
-    if (!*force && std::filesystem::is_regular_file(o->in) &&
+    const bool current =
+        !*force && std::filesystem::is_regular_file(o->in) &&
         std::filesystem::is_regular_file(o->paper) &&
         (o->conclusion.empty() || std::filesystem::is_regular_file(o->conclusion)) &&
         std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
-        stamp_file::ReadAll(stamp) == fingerprint() && replays_present()) {
+        stamp_file::ReadAll(stamp) == fingerprint();
+    if (current && !replays_present() && view::HaveThreeJs()) {
+      const auto pages = stages::RestoreReplays(*o);
+      if (replays_present()) {
+        std::printf("report: %s is up to date; wrote its %zu missing replay pages\n",
+                    o->out.c_str(), pages.size());
+        return;
+      }
+    }
+    if (current && replays_present()) {
       std::printf("report: %s is up to date\n", o->out.c_str());
       return;
     }

@@ -22,8 +22,28 @@
 #include "report/tracking_figures.h"
 #include "report/training_plots.h"
 #include "stages/report_replays.h"
+#include "view/replay.h"
+#include "view/replay_page.h"
 
 namespace mtac::stages {
+
+std::vector<std::filesystem::path> RestoreReplays(const ReportOptions& options) {
+  const report::Evaluation e = report::ReadEvaluation(options.in);
+  const report::ReplayPlan plan =
+      report::PlanReplays(e, report::TerrainOrder(report::GroupCells(e)));
+  std::vector<std::pair<int64_t, std::string>> pages;  // (trial, page under out)
+  for (const report::ReplayLink& link : plan.replays) pages.emplace_back(link.trial, link.file);
+  for (const report::FilmstripPlan& f : plan.filmstrips) pages.emplace_back(f.trial, f.page);
+  std::vector<std::filesystem::path> written;
+  for (const auto& [trial, page] : pages) {
+    const std::filesystem::path path = options.out / page;
+    if (std::filesystem::exists(path)) continue;
+    std::filesystem::create_directories(path.parent_path());
+    WriteFileAtomic(path, view::ReplayPage(view::ReadEvaluationReplay(options.in, trial)));
+    written.push_back(path);
+  }
+  return written;
+}
 
 ReportSummary RunReport(const ReportOptions& options) {
   // Read and check every input before writing anything.

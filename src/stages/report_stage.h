@@ -35,4 +35,10 @@ struct ReportSummary {
 
 ReportSummary RunReport(const ReportOptions& options);
 
+// For a report that is up to date but for its replay pages (which are not committed: a fresh
+// clone has the README, tables and figures but not replays/): writes the replay pages the
+// README links that are missing, from the evaluation file, and nothing else, so the committed
+// files stay as they are. Returns the pages written.
+std::vector<std::filesystem::path> RestoreReplays(const ReportOptions& options);
+
 }  // namespace mtac::stages

@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "cli/cli_run.h"
 #include "test_util.h"
@@ -158,4 +159,30 @@ TEST_CASE("a report's conclusion heads its README and editing it re-runs only th
   CHECK_FALSE(UpToDate(p.Report()));
   CHECK(mtac::testing::ReadText(p.dir / "reports/tiny/README.md").find("## Conclusion") ==
         std::string::npos);
+}
+
+TEST_CASE("an up-to-date report whose replay pages are missing gets the pages and nothing else",
+          "[cli][skipping][report]") {
+  Pipeline p;
+  p.Terrain();
+  p.Rows();
+  p.Train();
+  p.Evaluate();
+  p.Report();
+  const fs::path replays = p.dir / "reports/tiny/replays";
+  REQUIRE(fs::is_directory(replays));
+  std::vector<fs::path> pages;
+  for (const auto& entry : fs::directory_iterator(replays)) pages.push_back(entry.path());
+  REQUIRE_FALSE(pages.empty());
+  const std::string page = mtac::testing::ReadText(pages.front());
+  const std::string readme = mtac::testing::ReadText(p.dir / "reports/tiny/README.md");
+  const auto readme_time = fs::last_write_time(p.dir / "reports/tiny/README.md");
+  fs::remove_all(replays);  // as in a fresh clone: replays are not committed
+  const std::string out = p.Report();
+  CHECK(out.find("is up to date; wrote its " + std::to_string(pages.size()) +
+                 " missing replay pages") != std::string::npos);
+  CHECK(mtac::testing::ReadText(pages.front()) == page);
+  CHECK(mtac::testing::ReadText(p.dir / "reports/tiny/README.md") == readme);
+  CHECK(fs::last_write_time(p.dir / "reports/tiny/README.md") == readme_time);
+  CHECK(UpToDate(p.Report()));
 }
