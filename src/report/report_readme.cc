@@ -116,7 +116,9 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
 
   s << "## How this was produced\n\n"
     << "```sh\nmtac report --in " << options.in.string() << " --out " << options.out.string()
-    << " --paper " << options.paper.string() << "\n```\n\n"
+    << " --paper " << options.paper.string()
+    << (options.conclusion_file.empty() ? "" : " --conclusion " + options.conclusion_file.string())
+    << "\n```\n\n"
     << "- Evaluation file: " << Code(options.in.string()) << ", schema " << p.schema << " v"
     << p.schema_version << ", stage " << p.stage << " v" << p.stage_version << ", mtac "
     << p.mtac_version << ", git " << Code(p.git_commit) << (p.git_dirty ? " (dirty)" : "")

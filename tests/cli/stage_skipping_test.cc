@@ -51,6 +51,13 @@ struct Pipeline {
   std::string Report() const {
     return Run("report --in artifacts/eval/tiny.h5 --out reports/tiny");
   }
+  void Chain() const {  // every stage once
+    Terrain();
+    Rows();
+    Train();
+    Evaluate();
+    Report();
+  }
 };
 
 bool UpToDate(const std::string& out) { return out.find("is up to date") != std::string::npos; }
@@ -132,11 +139,7 @@ TEST_CASE("a finished run is extended under a schedule that changes only later i
 TEST_CASE("a report's conclusion heads its README and editing it re-runs only the report",
           "[cli][skipping][report]") {
   Pipeline p;
-  p.Terrain();
-  p.Rows();
-  p.Train();
-  p.Evaluate();
-  p.Report();
+  p.Chain();
   const std::string plain = mtac::testing::ReadText(p.dir / "reports/tiny/README.md");
   CHECK(plain.find("## Conclusion") == std::string::npos);
   mtac::testing::WriteText(p.dir / "conclusion.md", "The tiny policy **finishes nothing**.\n");
@@ -164,11 +167,7 @@ TEST_CASE("a report's conclusion heads its README and editing it re-runs only th
 TEST_CASE("an up-to-date report whose replay pages are missing gets the pages and nothing else",
           "[cli][skipping][report]") {
   Pipeline p;
-  p.Terrain();
-  p.Rows();
-  p.Train();
-  p.Evaluate();
-  p.Report();
+  p.Chain();
   const fs::path replays = p.dir / "reports/tiny/replays";
   REQUIRE(fs::is_directory(replays));
   std::vector<fs::path> pages;
