@@ -21,11 +21,10 @@ class MujocoModel {
   // written into the compiled model's height fields of the same names and sizes.
   MujocoModel(const std::string& xml, const sim::RobotModel& robot, const std::string& source,
               const std::vector<HeightFieldData>& height_fields = {});
-  ~MujocoModel();
   MujocoModel(const MujocoModel&) = delete;
   MujocoModel& operator=(const MujocoModel&) = delete;
 
-  const mjModel* get() const { return model_; }
+  const mjModel* get() const { return model_.get(); }
   int num_dofs() const { return static_cast<int>(qpos_of_dof_.size()); }
   int qpos_of_dof(int dof) const { return qpos_of_dof_[dof]; }
   int qvel_of_dof(int dof) const { return qvel_of_dof_[dof]; }
@@ -33,7 +32,10 @@ class MujocoModel {
   int base_body() const { return base_body_; }
 
  private:
-  mjModel* model_ = nullptr;
+  struct Deleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  std::unique_ptr<mjModel, Deleter> model_;  // freed also when the constructor throws
   std::vector<int> qpos_of_dof_, qvel_of_dof_, actuator_of_dof_;
   int base_body_ = 1;
 };
