@@ -42,8 +42,14 @@ std::string Serialise(const onnx::ModelProto& model, const fs::path& path) {
 void AddLowLevel(const fs::path& policy_path, const fs::path& onnx_path, const std::string& label,
                  std::vector<PendingFile>& files) {
   const policy::LoadedPolicy p = policy::LoadPolicy(policy_path);
-  const DeploymentContract contract = MakeContract(p.config, p.observation_size, p.action_size,
-                                                   Fingerprint(policy_path), p.iteration);
+  DeploymentContract contract;
+  try {
+    contract = MakeContract(p.config, p.observation_size, p.action_size, Fingerprint(policy_path),
+                            p.iteration);
+  } catch (const Error& e) {
+    throw Error(policy_path.string() + ": " +
+                e.what());  // which file, for the controller's experts
+  }
   const KeyValues kv = ToKeyValues(contract);
   const onnx::ModelProto model = MakeMlpModel(p.model->actor(), p.model->params(), p.config.name,
                                               contract.input_name, contract.output_name, Props(kv));
