@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "heightfield_test_util.h"
 #include "terrain/collision_mesh.h"
 #include "terrain/generators.h"
 #include "terrain/mesh_raster.h"
@@ -12,21 +13,10 @@
 namespace mtac::terrain {
 namespace {
 
-Heightfield Field(int nx, int ny, double cell_m, double (*height)(double, double)) {
-  Heightfield f;
-  f.nx = nx, f.ny = ny, f.cell_size_m = cell_m;
-  f.origin_x_m = -1.0, f.origin_y_m = -0.5;
-  f.height_m.resize(static_cast<size_t>(nx) * ny);
-  for (int ix = 0; ix < nx; ++ix)
-    for (int iy = 0; iy < ny; ++iy)
-      f.at(ix, iy) =
-          static_cast<float>(height(f.origin_x_m + ix * cell_m, f.origin_y_m + iy * cell_m));
-  return f;
-}
-
 TEST_CASE("mesh raster: a gentle plane is sampled exactly at any spacing", "[terrain]") {
-  const Heightfield f =
-      Field(21, 11, 0.1, [](double x, double y) { return 0.25 + 0.125 * x - 0.0625 * y; });
+  // 21 x 11 vertices at 0.1 m: x in [-1, 1], y in [-0.5, 0.5].
+  const Heightfield f = testing::MakeField(
+      21, 11, 0.1, [](double x, double y) { return 0.25 + 0.125 * x - 0.0625 * y; });
   const CollisionMesh mesh = BuildCollisionMesh(f, 0.75, 0.1);
   const Heightfield fine = RasterizeCollisionMesh(mesh, -0.95, -0.45, 0.93, 0.41, 0.013);
   CHECK(fine.origin_x_m == -0.95);
