@@ -1,12 +1,14 @@
 #include "mjsim/mujoco_robot.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace mtac::mjsim {
 
-MujocoRobot::MujocoRobot(std::shared_ptr<const MujocoModel> model, const sim::RobotModel& robot)
-    : model_(std::move(model)), robot_(robot), data_(mj_makeData(model_->get())) {
-  target_rad_.assign(robot_.num_dofs(), 0.0);
+MujocoRobot::MujocoRobot(std::shared_ptr<const MujocoModel> model,
+                         std::shared_ptr<const sim::RobotModel> robot)
+    : model_(std::move(model)), robot_(std::move(robot)), data_(mj_makeData(model_->get())) {
+  target_rad_.assign(robot_->num_dofs(), 0.0);
   Reset(sim::Vec3(0, 0, 0.6), Eigen::Quaterniond::Identity());
 }
 
@@ -22,8 +24,8 @@ void MujocoRobot::Reset(const sim::Vec3& p_GB_G, const Eigen::Quaterniond& q_GB,
   data_->qpos[base + 4] = q_GB.x();
   data_->qpos[base + 5] = q_GB.y();
   data_->qpos[base + 6] = q_GB.z();
-  for (int dof = 0; dof < robot_.num_dofs(); ++dof) {
-    const double q_default = robot_.default_joint_pos_rad[robot_.dof_joint[dof]];
+  for (int dof = 0; dof < robot_->num_dofs(); ++dof) {
+    const double q_default = robot_->default_joint_pos_rad[robot_->dof_joint[dof]];
     data_->qpos[model_->qpos_of_dof(dof)] = joint_pos_rad.empty() ? q_default : joint_pos_rad[dof];
     target_rad_[dof] = q_default;
   }
@@ -31,16 +33,16 @@ void MujocoRobot::Reset(const sim::Vec3& p_GB_G, const Eigen::Quaterniond& q_GB,
 }
 
 void MujocoRobot::SetAction(const double* action) {
-  for (int dof = 0; dof < robot_.num_dofs(); ++dof)
-    target_rad_[dof] = robot_.default_joint_pos_rad[robot_.dof_joint[dof]] +
-                       robot_.config.action_scale * action[dof];
+  for (int dof = 0; dof < robot_->num_dofs(); ++dof)
+    target_rad_[dof] = robot_->default_joint_pos_rad[robot_->dof_joint[dof]] +
+                       robot_->config.action_scale * action[dof];
 }
 
 void MujocoRobot::StepPhysics(int num_steps) {
   const mjModel* m = model_->get();
-  const sim::SimConfig& cfg = robot_.config;
+  const sim::SimConfig& cfg = robot_->config;
   for (int k = 0; k < num_steps; ++k) {
-    for (int dof = 0; dof < robot_.num_dofs(); ++dof) {
+    for (int dof = 0; dof < robot_->num_dofs(); ++dof) {
       const double q = data_->qpos[model_->qpos_of_dof(dof)];
       const double qd = data_->qvel[model_->qvel_of_dof(dof)];
       double tau = cfg.kp_Nm_per_rad * (target_rad_[dof] - q) - cfg.kd_Nms_per_rad * qd;

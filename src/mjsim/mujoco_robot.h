@@ -14,7 +14,8 @@ namespace mtac::mjsim {
 
 class MujocoRobot {
  public:
-  MujocoRobot(std::shared_ptr<const MujocoModel> model, const sim::RobotModel& robot);
+  MujocoRobot(std::shared_ptr<const MujocoModel> model,
+              std::shared_ptr<const sim::RobotModel> robot);
   ~MujocoRobot();
   MujocoRobot(const MujocoRobot&) = delete;
   MujocoRobot& operator=(const MujocoRobot&) = delete;
@@ -35,7 +36,7 @@ class MujocoRobot {
 
  private:
   std::shared_ptr<const MujocoModel> model_;
-  const sim::RobotModel& robot_;
+  std::shared_ptr<const sim::RobotModel> robot_;
   mjData* data_ = nullptr;
   std::vector<double> target_rad_;  // DOF order
 };

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "heightfield_test_util.h"
 #include "mjsim/mjcf.h"
 #include "mjsim/mjcf_terrain.h"
 #include "mjsim/mujoco_model.h"
@@ -41,7 +42,7 @@ sim::Vec3 MtacCentreOfMass(const sim::RobotModel& robot, const sim::Vec3& p) {
 TEST_CASE("the MuJoCo robot has mtac's mass, centre of mass and joint order", "[mjsim]") {
   const auto robot = Anymal();
   const auto model = BuildMujocoModel(*robot, MakeMjcf(*robot));
-  MujocoRobot r(model, *robot);
+  MujocoRobot r(model, robot);
   CHECK(r.total_mass_kg() == Approx(robot->description.TotalMass()).epsilon(1e-12));
   CHECK(r.total_mass_kg() == Approx(52.135).epsilon(1e-4));
   const sim::Vec3 p(0.3, -0.2, 0.7);
@@ -76,15 +77,12 @@ TEST_CASE("standing under PD, the MuJoCo robot settles within 5 mm of the Simbod
   const auto robot = Anymal();
   MjcfOptions options;
   options.ground_plane = true;
-  MujocoRobot r(BuildMujocoModel(*robot, MakeMjcf(*robot, options)), *robot);
+  MujocoRobot r(BuildMujocoModel(*robot, MakeMjcf(*robot, options)), robot);
   r.Reset(sim::Vec3(0, 0, 0.56), Eigen::Quaterniond::Identity());
   const int steps = static_cast<int>(2.0 / robot->config.dt_s);
   r.StepPhysics(steps);
-  terrain::Heightfield flat;
-  flat.nx = flat.ny = 41;
-  flat.cell_size_m = 0.1;
-  flat.origin_x_m = flat.origin_y_m = -2.0;
-  flat.height_m.assign(41 * 41, 0.0f);
+  const terrain::Heightfield flat =
+      testing::MakeField(41, 41, 0.1, [](double, double) { return 0.0; });
   sim::RobotBatch batch(robot, &flat, 1, 1);
   sim::InitialState s;
   s.p_GB_G = sim::Vec3(0, 0, 0.56);
@@ -117,13 +115,8 @@ TEST_CASE("dropped onto a stair edge, the MuJoCo robot rests on the upper step a
   const auto robot = Anymal();
   // As sim/standing_test: a 0.1 m step up at x = 0.3 (2 cm cells), the front feet (x = 0.45)
   // above it; MuJoCo's terrain is the collision mesh sampled every 5 mm.
-  terrain::Heightfield field;
-  field.nx = 151, field.ny = 81, field.cell_size_m = 0.02;
-  field.origin_x_m = -1.5, field.origin_y_m = -0.8;
-  field.height_m.resize(151 * 81);
-  for (int ix = 0; ix < field.nx; ++ix)
-    for (int iy = 0; iy < field.ny; ++iy)
-      field.at(ix, iy) = field.origin_x_m + ix * 0.02 > 0.3 ? 0.1f : 0.0f;
+  const terrain::Heightfield field =
+      testing::MakeField(151, 81, 0.02, [](double x, double) { return x > 0.3 ? 0.1 : 0.0; });
   const terrain::CollisionMesh mesh = terrain::BuildCollisionMesh(field, 0.75, 0.1);
   const terrain::Heightfield fine =
       terrain::RasterizeCollisionMesh(mesh, -1.5, -0.8, 1.5, 0.8, 0.005);
@@ -132,7 +125,7 @@ TEST_CASE("dropped onto a stair edge, the MuJoCo robot rests on the upper step a
   options.asset_xml = t.asset_xml;
   options.terrain_xml = t.worldbody_xml;
   const auto model = BuildMujocoModel(*robot, MakeMjcf(*robot, options), {t.data});
-  MujocoRobot r(model, *robot);
+  MujocoRobot r(model, robot);
   const sim::Vec3 p0(0, 0, 0.62);
   const Eigen::Quaterniond q0(Eigen::AngleAxisd(-std::atan2(0.1, 0.92), sim::Vec3::UnitY()));
   r.Reset(p0, q0);
