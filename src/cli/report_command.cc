@@ -83,15 +83,17 @@ void AddReportCommand(CLI::App& app) {
         (o->conclusion.empty() || std::filesystem::is_regular_file(o->conclusion)) &&
         std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
         stamp_file::ReadAll(stamp) == fingerprint();
-    if (current && !replays_present() && view::HaveThreeJs()) {
+    bool present = current && replays_present();
+    if (current && !present && view::HaveThreeJs()) {
       const auto pages = stages::RestoreReplays(*o);
-      if (replays_present()) {
+      present = replays_present();
+      if (present) {
         std::printf("report: %s is up to date; wrote its %zu missing replay pages\n",
                     o->out.c_str(), pages.size());
         return;
       }
     }
-    if (current && replays_present()) {
+    if (present) {
       std::printf("report: %s is up to date\n", o->out.c_str());
       return;
     }
