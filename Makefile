@@ -31,7 +31,7 @@ test: build
 
 # ---- The pipeline -----------------------------------------------------------------------------
 #   terrain -> experts + generalist (independent; `make -j2` trains two at once) -> high-level
-#   -> evaluate -> report
+#   -> evaluate (+ the sim-to-sim evaluation in MuJoCo) -> report
 # Every stage is a target of its own and always asks mtac, which skips a stage whose output
 # exists, is complete and was made from the same config, inputs and stage version ("up to date"),
 # resumes an unfinished training run of the same config, and otherwise runs the stage. Changing a
@@ -56,7 +56,7 @@ TRAIN_THREADS ?= $(if $(filter -j%,$(MAKEFLAGS)),1,$(JOBS))
 comma := ,
 HIGH_LEVEL_EXPERTS := [$(subst $() ,$(comma) ,$(patsubst %,$(POLICY_DIR)/%$(SUFFIX).h5,bumpy stairs steps))]
 
-.PHONY: terrain experts $(addprefix expert-,$(EXPERTS)) high-level evaluate report flat
+.PHONY: terrain experts $(addprefix expert-,$(EXPERTS)) high-level evaluate sim-to-sim report flat
 
 # Stage 1: terrain. Every config in configs/terrain/ becomes artifacts/terrain/NAME.h5 plus a
 # shaded top view reports/terrain/NAME.png (full size in every profile).
@@ -84,12 +84,28 @@ evaluate: high-level expert-generalist
 	$(MTAC) evaluate --config configs/sweeps/$(SWEEP).yaml --profile $(PROFILE) \
 	  --out $(EVAL_FILE) --threads $(JOBS) $(STAGE_FLAGS)
 
+# Stage 4b: sim-to-sim (docs/simulation.md, "MuJoCo"): the same sweep's evaluation rows with MuJoCo
+# stepping the robots, and the flat walker's velocity tracking at 0.5 and 1.0 m/s in both engines.
+SIM_TO_SIM_FILE := artifacts/eval/$(RUN_NAME)_mujoco.h5
+TRACKING_SPEEDS := 0.5 1.0
+TRACKING_FLAGS := $(if $(filter smoke,$(PROFILE)),--episodes 2 --duration 2,--episodes 8 --duration 20)
+TRACKING_FILES := $(foreach e,simbody mujoco,$(foreach v,$(TRACKING_SPEEDS),artifacts/eval/flat_$(e)_$(v)mps$(SUFFIX).h5))
+sim-to-sim: evaluate
+	$(MTAC) evaluate --config configs/sweeps/$(SWEEP).yaml --profile $(PROFILE) --engine mujoco \
+	  --set 'test_map.policies=[]' --out $(SIM_TO_SIM_FILE) --threads $(JOBS) $(STAGE_FLAGS)
+	@for e in simbody mujoco; do for v in $(TRACKING_SPEEDS); do \
+	  $(MTAC) play --policy $(POLICY_DIR)/flat.h5 --command $$v 0 0 $(TRACKING_FLAGS) \
+	    --engine $$e --out artifacts/eval/flat_$${e}_$${v}mps$(SUFFIX).h5 \
+	    --threads $(JOBS) $(STAGE_FLAGS) || exit 1; \
+	done; done
+
 # Stage 5: report, tables beside the paper's numbers and plots, in $(REPORT_DIR)/; a run's
 # conclusions written for the reader (experiments/$(RUN_NAME)/conclusion.md), when there are
 # any, head its README.
 CONCLUSION := $(wildcard experiments/$(RUN_NAME)/conclusion.md)
-report: evaluate
-	$(MTAC) report --in $(EVAL_FILE) --out $(REPORT_DIR) $(if $(CONCLUSION),--conclusion $(CONCLUSION),) $(STAGE_FLAGS)
+report: evaluate sim-to-sim
+	$(MTAC) report --in $(EVAL_FILE) --out $(REPORT_DIR) $(if $(CONCLUSION),--conclusion $(CONCLUSION),) \
+	  --sim-to-sim $(SIM_TO_SIM_FILE) $(addprefix --tracking ,$(TRACKING_FILES)) $(STAGE_FLAGS)
 
 all-experiments: build
 	@$(MAKE) --no-print-directory report

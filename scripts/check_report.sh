@@ -2,7 +2,8 @@
 # Checks that a report folder (mtac report --out DIR) holds every expected table and plot and
 # that they parse: README.md links only to files that exist, every CSV has one field count
 # (quotes respected), every PNG is a PNG, and the paper's three tables and the test-map table
-# are there in Markdown, LaTeX and CSV, with a filmstrip each and replay pages. Values are not
+# are there in Markdown, LaTeX and CSV, with a filmstrip each and replay pages, and the
+# sim-to-sim tables. Values are not
 # checked (smoke runs learn nothing).
 set -euo pipefail
 dir=${1:?usage: check_report.sh REPORT_DIR}
@@ -37,6 +38,13 @@ for table in stairs bumpy steps test_map; do
   done
 done
 [[ -s $dir/completion_rates.csv ]] || fail "completion_rates.csv is missing or empty"
+# The sim-to-sim tables (Simbody and MuJoCo, docs/report.md, "Sim-to-sim").
+for kind in md tex csv; do
+  [[ -s $dir/table_sim_to_sim.$kind ]] || fail "table_sim_to_sim.$kind is missing or empty"
+done
+[[ -s $dir/table_sim_to_sim_tracking.csv ]] || fail "table_sim_to_sim_tracking.csv is missing"
+grep -q '^## Sim-to-sim: Simbody and MuJoCo' "$dir/README.md" ||
+  fail "README.md has no sim-to-sim section"
 # Replays and filmstrips (docs/report.md, "Replays"): a filmstrip per table, replay pages that
 # embed three.js and the trial's data.
 for table in stairs bumpy steps test_map; do

@@ -19,6 +19,7 @@ void AddEvaluateCommand(CLI::App& app) {
     int threads = 2;
     bool quiet = false;
     bool force = false;
+    std::string engine;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -29,9 +30,15 @@ void AddEvaluateCommand(CLI::App& app) {
   command->add_option("--out", options->out, "Evaluation file (default: artifacts/eval/NAME.h5)");
   command->add_option("--threads", options->threads, "Worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
+  command
+      ->add_option("--engine", options->engine,
+                   "Physics engine of the trials: simbody (the training engine) or mujoco "
+                   "(the sim-to-sim check); the same as --set trial.engine=NAME")
+      ->check(CLI::IsMember({"simbody", "mujoco"}));
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->add_flag("--force", options->force, "Run even when --out is up to date");
   command->callback([options] {
+    if (!options->engine.empty()) options->config.sets.push_back("trial.engine=" + options->engine);
     const auto config =
         config::Load<eval::SweepConfig>(MakeLoadRequest(options->config, "evaluate"));
     const std::string yaml = config::ToYaml(config);

@@ -5,6 +5,7 @@
 
 #include "cli/validators.h"
 #include "core/output_lock.h"
+#include "core/up_to_date.h"
 #include "report/training_plots.h"
 #include "stages/play_stage.h"
 
@@ -38,10 +39,21 @@ void AddPlayCommand(CLI::App& app) {
   command->add_option("--out", o->out, "Rollout file (.h5)")->required();
   command->add_option("--gait-plot", *gait, "Gait diagram PNG of episode 0");
   command->add_option("--threads", o->num_threads, "Worker threads")->check(CLI::Range(1, 256));
-  command->callback([o, gait, heading, heading_option] {
+  command
+      ->add_option("--engine", o->engine,
+                   "Physics engine: simbody (the training engine) or mujoco (the sim-to-sim check)")
+      ->check(CLI::IsMember({"simbody", "mujoco"}));
+  auto force = std::make_shared<bool>(false);
+  command->add_flag("--force", *force, "Run even when --out is up to date");
+  command->callback([o, gait, heading, heading_option, force] {
     if (!gait->empty()) o->gait_plot = *gait;
     if (heading_option->count() > 0) o->heading_rad = *heading;
     const OutputLock lock(o->out);
+    if (!*force && (gait->empty() || std::filesystem::exists(*gait)) &&
+        CheckFreshness(o->out, stages::PlayHeader(*o)).freshness == Freshness::kUpToDate) {
+      std::printf("play: %s is up to date\n", o->out.c_str());
+      return;
+    }
     const auto s = stages::RunPlay(*o);
     std::printf(
         "play: %d episodes of %.1f s at command (%.2f, %.2f, %.2f): %d falls; mean |v_x error| "

@@ -1,5 +1,6 @@
 #include "cli/report_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -46,6 +47,12 @@ void AddReportCommand(CLI::App& app) {
   command->add_option("--conclusion", o->conclusion,
                       "Markdown written for the reader, put at the top of the README as its "
                       "\"Conclusion\" (experiments/NAME/conclusion.md)");
+  command->add_option("--sim-to-sim", o->sim_to_sim,
+                      "The same sweep evaluated in MuJoCo (mtac evaluate --engine mujoco): adds "
+                      "the sim-to-sim table");
+  command->add_option("--tracking", o->tracking,
+                      "mtac play files of one policy in both engines (repeatable): the "
+                      "sim-to-sim tracking table");
   auto force = std::make_shared<bool>(false);
   command->add_flag("--force", *force, "Rewrite the report even when it is up to date");
   command->callback([o, force] {
@@ -59,8 +66,13 @@ void AddReportCommand(CLI::App& app) {
       // The conclusion joins the fingerprint only when given, so reports without one keep theirs.
       const std::string conclusion =
           o->conclusion.empty() ? "" : "conclusion " + Sha256File(o->conclusion) + "\n";
+      // So do the sim-to-sim inputs.
+      std::string sim_to_sim =
+          o->sim_to_sim.empty() ? "" : "sim-to-sim " + InputFingerprint(o->sim_to_sim) + "\n";
+      for (const auto& f : o->tracking) sim_to_sim += "tracking " + InputFingerprint(f) + "\n";
       return Sha256Hex("report " + std::to_string(kReportStageVersion) + "\n" +
-                       InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n" + conclusion);
+                       InputFingerprint(o->in) + "\n" + Sha256File(o->paper) + "\n" + conclusion +
+                       sim_to_sim);
     };
     // The replay pages are not committed (docs/report.md, "Replays"): a report that is up to
     // date but for missing pages gets those pages back and nothing else, so that its committed
@@ -81,6 +93,9 @@ void AddReportCommand(CLI::App& app) {
         !*force && std::filesystem::is_regular_file(o->in) &&
         std::filesystem::is_regular_file(o->paper) &&
         (o->conclusion.empty() || std::filesystem::is_regular_file(o->conclusion)) &&
+        (o->sim_to_sim.empty() || std::filesystem::is_regular_file(o->sim_to_sim)) &&
+        std::all_of(o->tracking.begin(), o->tracking.end(),
+                    [](const auto& f) { return std::filesystem::is_regular_file(f); }) &&
         std::filesystem::exists(o->out / "README.md") && std::filesystem::exists(stamp) &&
         stamp_file::ReadAll(stamp) == fingerprint();
     bool present = current && replays_present();

@@ -21,6 +21,7 @@
 #include "env/feet_air_time.h"
 #include "env/rewards.h"
 #include "env/vec_env.h"
+#include "sim/external_physics.h"
 #include "sim/robot_batch.h"
 #include "terrain/terrain_file.h"
 
@@ -76,6 +77,11 @@ class LocomotionEnv final : public VecEnv {
   // keeps every robot active.
   void SetActive(int i, bool active) { batch_.SetActive(i, active); }
   bool active(int i) const { return batch_.active(i); }
+  // Evaluation and play: another engine steps the robots (sim/external_physics.h; the sim-to-sim
+  // check), built for this environment's batch.
+  void UseExternalPhysics(std::unique_ptr<sim::ExternalPhysics> physics) {
+    batch_.set_external_physics(std::move(physics));
+  }
 
   EnvStatistics TakeStatistics();
   // The complete state of every robot and of the simulator (env_state_io.cc), so that training

@@ -93,6 +93,13 @@ struct TrialConfig {
   // was trained on (its own contact.terrain_surface), or "trimesh" / "bilinear" for all of them
   // (the cross-evaluation of docs/simulation.md, "Terrain surface").
   std::string terrain_surface = "policy";
+  // The physics engine of the trials: "simbody", mtac's own (the one the policies were trained
+  // in), or "mujoco", MuJoCo 2.2.2 with the same robot, PD law, control period and collision
+  // surface (mjsim/mujoco_physics.h): the sim-to-sim check (docs/simulation.md, "MuJoCo").
+  std::string engine = "simbody";
+  // MuJoCo's terrain: the sample spacing of the height field window around each robot, sampled
+  // from the collision surface (a riser becomes a ramp this wide; mjsim/mujoco_physics.h).
+  double mujoco_hfield_spacing_m = 0.01;
   template <class V>
   void Visit(V& v) {
     v("time_budget_factor", time_budget_factor, Check::Positive());
@@ -104,6 +111,8 @@ struct TrialConfig {
     v("stuck_after_s", stuck_after_s, Check::NonNegative());
     v("stuck_progress_m", stuck_progress_m, Check::NonNegative());
     v("terrain_surface", terrain_surface, Check::OneOf({"policy", "trimesh", "bilinear"}));
+    v("engine", engine, Check::OneOf({"simbody", "mujoco"}));
+    v("mujoco_hfield_spacing_m", mujoco_hfield_spacing_m, Check::Range(0.001, 0.1));
   }
 };
 

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
+#include "mjsim/mujoco_physics.h"
 #include "policy/policy_driver.h"
 #include "sim/robot_model.h"
 
@@ -39,6 +40,12 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
   env::EnvConfig env_config = env::EvaluationEnvConfig(low.env, n, max_limit_s, first.terrain_file);
   if (config.trial.heading_gain > 0.0) env_config.commands.heading_gain = config.trial.heading_gain;
   env::LocomotionEnv environment(env_config, model, map, config.seed, num_threads);
+  if (config.trial.engine == "mujoco") {
+    mjsim::MujocoPhysicsOptions mujoco;
+    mujoco.spacing_m = config.trial.mujoco_hfield_spacing_m;
+    environment.UseExternalPhysics(std::make_unique<mjsim::MujocoPhysics>(
+        model, environment.batch().surface(), environment.num_envs(), mujoco));
+  }
   if (std::abs(environment.dt_s() - dt_s) > 1e-12)
     throw Error(first.policy_file + ": unexpected control period");
 

@@ -5,6 +5,7 @@ add_library(mtac_mjsim STATIC
   mjcf.cc
   mjcf_terrain.cc
   mujoco_model.cc
+  mujoco_physics.cc
   mujoco_robot.cc)
 target_link_libraries(mtac_mjsim PUBLIC mtac_core mtac_terrain mtac_sim mujoco::mujoco)
 mtac_warnings(mtac_mjsim)

@@ -66,7 +66,7 @@ std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options) {
          "boundinertia=\"0\"/>\n"
       << "  <option timestep=\"" << Num(cfg.dt_s) << "\" gravity=\"0 0 " << Num(-cfg.gravity_mps2)
       << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"100\"/>\n"
-      << "  <size nconmax=\"400\" njmax=\"1600\"/>\n";
+      << "  <size nconmax=\"300\" njmax=\"900\"/>\n";
   if (!options.asset_xml.empty()) xml << "  <asset>\n" << options.asset_xml << "  </asset>\n";
   xml << "  <worldbody>\n";
   if (options.ground_plane)

@@ -11,7 +11,14 @@ MujocoTerrain MakeHeightFieldTerrain(const terrain::Heightfield& f, double frict
                                      const std::string& name) {
   ThrowUnless(f.nx >= 2 && f.ny >= 2, "MuJoCo terrain: expected at least 2 x 2 samples");
   const auto [lo, hi] = std::minmax_element(f.height_m.begin(), f.height_m.end());
-  const double z0 = *lo, range = std::max(1e-3, static_cast<double>(*hi - *lo));
+  return MakeHeightFieldTerrain(f, friction, name, *lo,
+                                std::max(1e-3, static_cast<double>(*hi - *lo)));
+}
+
+MujocoTerrain MakeHeightFieldTerrain(const terrain::Heightfield& f, double friction,
+                                     const std::string& name, double z0, double range) {
+  ThrowUnless(f.nx >= 2 && f.ny >= 2, "MuJoCo terrain: expected at least 2 x 2 samples");
+  ThrowUnless(range > 0.0, "MuJoCo terrain: expected a positive elevation range");
   MujocoTerrain t;
   t.data.name = name;
   t.data.nrow = f.ny;
@@ -20,7 +27,7 @@ MujocoTerrain MakeHeightFieldTerrain(const terrain::Heightfield& f, double frict
   for (int iy = 0; iy < f.ny; ++iy)
     for (int ix = 0; ix < f.nx; ++ix)
       t.data.normalized[static_cast<size_t>(iy) * f.nx + ix] =
-          static_cast<float>((f.at(ix, iy) - z0) / range);
+          static_cast<float>(std::clamp((f.at(ix, iy) - z0) / range, 0.0, 1.0));
   const double rx = 0.5 * (f.nx - 1) * f.cell_size_m, ry = 0.5 * (f.ny - 1) * f.cell_size_m;
   char text[512];
   std::snprintf(text, sizeof text,

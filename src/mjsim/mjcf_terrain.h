@@ -27,5 +27,9 @@ struct MujocoTerrain {
 // ground lies below its lowest sample.
 MujocoTerrain MakeHeightFieldTerrain(const terrain::Heightfield& field, double friction,
                                      const std::string& name = "terrain");
+// The same with a given elevation map, z = z0_m + range_m * sample (samples clamped to [0, 1]):
+// for a field whose samples are rewritten later (mujoco_physics.h's moving windows).
+MujocoTerrain MakeHeightFieldTerrain(const terrain::Heightfield& field, double friction,
+                                     const std::string& name, double z0_m, double range_m);
 
 }  // namespace mtac::mjsim

@@ -30,6 +30,9 @@ class MujocoModel {
   int qvel_of_dof(int dof) const { return qvel_of_dof_[dof]; }
   int actuator_of_dof(int dof) const { return actuator_of_dof_[dof]; }
   int base_body() const { return base_body_; }
+  // The free joint's qpos (p, then quaternion w x y z) and qvel (v_GB_G, then w_GB_B) addresses.
+  int base_qpos() const { return model_->jnt_qposadr[model_->body_jntadr[base_body_]]; }
+  int base_qvel() const { return model_->jnt_dofadr[model_->body_jntadr[base_body_]]; }
 
  private:
   struct Deleter {

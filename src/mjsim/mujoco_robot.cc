@@ -1,7 +1,8 @@
 #include "mjsim/mujoco_robot.h"
 
-#include <algorithm>
 #include <utility>
+
+#include "mjsim/pd_torque.h"
 
 namespace mtac::mjsim {
 
@@ -27,31 +28,23 @@ void MujocoRobot::Reset(const sim::Vec3& p_GB_G, const Eigen::Quaterniond& q_GB,
   for (int dof = 0; dof < robot_->num_dofs(); ++dof) {
     const double q_default = robot_->default_joint_pos_rad[robot_->dof_joint[dof]];
     data_->qpos[model_->qpos_of_dof(dof)] = joint_pos_rad.empty() ? q_default : joint_pos_rad[dof];
-    target_rad_[dof] = q_default;
+    target_rad_[robot_->dof_joint[dof]] = q_default;
   }
   mj_forward(m, data_);
 }
 
 void MujocoRobot::SetAction(const double* action) {
-  for (int dof = 0; dof < robot_->num_dofs(); ++dof)
-    target_rad_[dof] = robot_->default_joint_pos_rad[robot_->dof_joint[dof]] +
-                       robot_->config.action_scale * action[dof];
+  for (int dof = 0; dof < robot_->num_dofs(); ++dof) {
+    const int joint = robot_->dof_joint[dof];
+    target_rad_[joint] =
+        robot_->default_joint_pos_rad[joint] + robot_->config.action_scale * action[dof];
+  }
 }
 
 void MujocoRobot::StepPhysics(int num_steps) {
-  const mjModel* m = model_->get();
-  const sim::SimConfig& cfg = robot_->config;
   for (int k = 0; k < num_steps; ++k) {
-    for (int dof = 0; dof < robot_->num_dofs(); ++dof) {
-      const double q = data_->qpos[model_->qpos_of_dof(dof)];
-      const double qd = data_->qvel[model_->qvel_of_dof(dof)];
-      double tau = cfg.kp_Nm_per_rad * (target_rad_[dof] - q) - cfg.kd_Nms_per_rad * qd;
-      tau = std::clamp(tau, -cfg.torque_limit_Nm, cfg.torque_limit_Nm);
-      const double vmax = cfg.joint_speed_limit_rad_per_s;
-      if ((qd > vmax && tau > 0.0) || (qd < -vmax && tau < 0.0)) tau = 0.0;
-      data_->ctrl[model_->actuator_of_dof(dof)] = tau;
-    }
-    mj_step(m, data_);
+    SetPdTorques(*model_, *robot_, target_rad_.data(), data_);
+    mj_step(model_->get(), data_);
   }
 }
 

@@ -1,8 +1,7 @@
 #pragma once
-// One robot in MuJoCo under mtac's PD law (docs/simulation.md, "MuJoCo"): per physics step
-// tau = clip(Kp (q* - q) - Kd qd, +-torque_limit), no torque that pushes a joint past the speed
-// limit, as sim/physics_step.cc; targets q* = q_default + action_scale * a from an action in DOF
-// order; then one mj_step (semi-implicit Euler, dt_s).
+// One robot in MuJoCo under mtac's PD law (docs/simulation.md, "MuJoCo"; pd_torque.h); targets q* =
+// q_default + action_scale * a from an action in DOF order; then one mj_step (semi-implicit Euler,
+// dt_s).
 
 #include <memory>
 #include <vector>
@@ -38,7 +37,7 @@ class MujocoRobot {
   std::shared_ptr<const MujocoModel> model_;
   std::shared_ptr<const sim::RobotModel> robot_;
   mjData* data_ = nullptr;
-  std::vector<double> target_rad_;  // DOF order
+  std::vector<double> target_rad_;  // per joint, body order
 };
 
 }  // namespace mtac::mjsim

@@ -14,6 +14,7 @@ add_library(mtac_report STATIC
   replay_plan.cc
   report_text.cc
   results_table.cc
+  sim_to_sim.cc
   terrain_tables.cc
   tracking_figures.cc
   training_plots.cc)

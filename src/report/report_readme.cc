@@ -55,6 +55,7 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
     s << "Also as [CSV](" << stem << ".csv) and [LaTeX](" << stem << ".tex).\n\n";
   }
   s << PairedComparisonSection(e, cells);
+  s << options.sim_to_sim;
   s << "Every cell with its raw numbers: [completion_rates.csv](completion_rates.csv).\n\n"
     << "## Figures\n\n### Completion rates\n\nBars: our completion rate; error bars: 95 % "
        "Wilson interval; diamonds: the paper's value.\n\n";
@@ -118,7 +119,9 @@ std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,
     << "```sh\nmtac report --in " << options.in.string() << " --out " << options.out.string()
     << " --paper " << options.paper.string()
     << (options.conclusion_file.empty() ? "" : " --conclusion " + options.conclusion_file.string())
-    << "\n```\n\n"
+    << (options.sim_to_sim_file.empty() ? "" : " --sim-to-sim " + options.sim_to_sim_file.string());
+  for (const auto& f : options.tracking_files) s << " --tracking " << f.string();
+  s << "\n```\n\n"
     << "- Evaluation file: " << Code(options.in.string()) << ", schema " << p.schema << " v"
     << p.schema_version << ", stage " << p.stage << " v" << p.stage_version << ", mtac "
     << p.mtac_version << ", git " << Code(p.git_commit) << (p.git_dirty ? " (dirty)" : "")

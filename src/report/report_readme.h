@@ -21,6 +21,10 @@ struct ReadmeSources {
   std::filesystem::path in, out, paper, profiles_dir;
   std::filesystem::path conclusion_file;  // empty: no "Conclusion" section
   std::string conclusion;                 // its Markdown
+  // The sim-to-sim section (sim_to_sim.h), empty for none, and the files it was made from.
+  std::string sim_to_sim;
+  std::filesystem::path sim_to_sim_file;
+  std::vector<std::filesystem::path> tracking_files;
 };
 
 std::string ReportReadme(const ReadmeSources& options, const Evaluation& e,

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/phase_profile.h"
+#include "sim/external_physics.h"
 #include "sim/physics_step.h"
 
 namespace mtac::sim {
@@ -41,6 +42,10 @@ RobotBatch::RobotBatch(std::shared_ptr<const RobotModel> model, const terrain::H
 }
 
 RobotBatch::~RobotBatch() = default;
+
+void RobotBatch::set_external_physics(std::unique_ptr<ExternalPhysics> physics) {
+  external_ = std::move(physics);
+}
 
 SimbodyInstance& RobotBatch::InstanceFor(Worker& worker, double added_mass_kg) {
   for (auto& inst : worker.instances)
@@ -99,7 +104,12 @@ void RobotBatch::RunPhysics(int num_steps) {
     for (int b = next.fetch_add(kBlock, std::memory_order_relaxed); b < n;
          b = next.fetch_add(kBlock, std::memory_order_relaxed))
       for (int a = b; a < std::min(n, b + kBlock); ++a) {
-        RobotData& d = data_[all ? a : active_list_[a]];
+        const int robot = all ? a : active_list_[a];
+        RobotData& d = data_[robot];
+        if (external_) {
+          external_->Step(robot, d, num_steps);
+          continue;
+        }
         SimbodyInstance& inst = InstanceFor(worker, d.added_base_mass_kg);  // exists: found only
         for (int k = 0; k < num_steps; ++k) StepRobot(*model_, *surface_, inst, worker.scratch, d);
       }

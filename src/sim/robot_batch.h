@@ -28,6 +28,7 @@ namespace mtac::sim {
 
 struct SimbodyInstance;
 class TerrainSurface;
+class ExternalPhysics;
 
 class RobotBatch {
  public:
@@ -71,6 +72,12 @@ class RobotBatch {
   // Sets (not adds) the base's horizontal world velocity, as legged_gym's pushes do.
   void SetBaseHorizontalVelocity(int robot, double vx_mps, double vy_mps);
 
+  // Steps every robot with `physics` instead of mtac's Simbody step from now on
+  // (external_physics.h; the sim-to-sim check); null returns to Simbody. The contact-work counters
+  // then stay at zero.
+  void set_external_physics(std::unique_ptr<ExternalPhysics> physics);
+  const ExternalPhysics* external_physics() const { return external_.get(); }
+
   // Adds the physics section's thread time and its contact geometry to `profile` (thread_s,
   // core/phase_profile.h) from now on; null stops timing.
   void set_phase_profile(PhaseProfile* profile);
@@ -99,6 +106,7 @@ class RobotBatch {
   std::vector<int> active_list_;  // scratch: the active robots, rebuilt by StepPhysics
   bool instances_ready_ = false;  // every worker has an instance for every added mass in use
   PhaseProfile* profile_ = nullptr;
+  std::unique_ptr<ExternalPhysics> external_;
   ThreadPool pool_;
 };
 

@@ -10,11 +10,26 @@
 #include "env/locomotion_env.h"
 #include "eval/rollout_recorder.h"
 #include "hrl/load_policy_driver.h"
+#include "mjsim/mujoco_physics.h"
 #include "report/gait_diagram.h"
 #include "sim/robot_model.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
+
+ArtifactHeader PlayHeader(const PlayOptions& o) {
+  std::ostringstream config;
+  config.precision(17);
+  config << "terrain: " << o.terrain << "\ncommand: [" << o.command[0] << ", " << o.command[1]
+         << ", " << o.command[2] << "]\n";
+  if (o.heading_rad) config << "heading_rad: " << *o.heading_rad << "\n";
+  config << "duration_s: " << o.duration_s << "\nnum_episodes: " << o.num_episodes
+         << "\ncourse: " << o.course << "\nengine: " << o.engine << "\n";
+  std::vector<std::filesystem::path> inputs = {o.policy};
+  if (o.terrain != "plane") inputs.push_back(o.terrain);
+  return {"mtac.rollout", 1, "play", 2, config.str(), o.seed, inputs};
+}
+
 PlaySummary RunPlay(const PlayOptions& o) {
   // A low-level policy or the MTAC controller (a high-level policy file).
   const std::unique_ptr<policy::PolicyDriver> driver =
@@ -29,6 +44,12 @@ PlaySummary RunPlay(const PlayOptions& o) {
   const env::EnvConfig env_config =
       env::EvaluationEnvConfig(policy_config.env, o.num_episodes, o.duration_s, o.terrain);
   env::LocomotionEnv environment(env_config, model, terrain, o.seed, o.num_threads);
+  if (o.engine == "mujoco")  // the sim-to-sim check (mjsim/mujoco_physics.h)
+    environment.UseExternalPhysics(std::make_unique<mjsim::MujocoPhysics>(
+        model, environment.batch().surface(), environment.num_envs()));
+  else
+    ThrowUnless(o.engine == "simbody",
+                "play: expected engine simbody or mujoco, got '" + o.engine + "'");
   const env::Command command{o.command[0], o.command[1], o.command[2], 0.0};
   for (int i = 0; i < o.num_episodes; ++i) {
     environment.SetFixedCommand(
@@ -138,9 +159,8 @@ PlaySummary RunPlay(const PlayOptions& o) {
                          n;
 
   h5::Writer w(o.out);
-  std::vector<std::filesystem::path> inputs = {o.policy};
-  if (terrain) inputs.push_back(o.terrain);
-  WriteProvenance(w, {"mtac.rollout", 1, "play", 1, "", o.seed, inputs});
+  WriteProvenance(w, PlayHeader(o));
+  w.SetAttribute("/", "engine", o.engine);
   w.SetAttribute("/", "command", std::vector<double>(o.command.begin(), o.command.end()));
   w.SetAttribute("/", "duration_s", o.duration_s);
   w.SetAttribute("/", "joint_names", model->config.joint_names);

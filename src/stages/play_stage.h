@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "core/provenance.h"
+
 namespace mtac::stages {
 
 struct PlayOptions {
@@ -24,6 +26,7 @@ struct PlayOptions {
   std::filesystem::path out;  // rollout file
   std::optional<std::filesystem::path> gait_plot;  // PNG gait diagram of episode 0
   int num_threads = 2;
+  std::string engine = "simbody";  // or "mujoco" (the sim-to-sim check; eval::TrialConfig::engine)
 };
 
 struct PlaySummary {
@@ -46,5 +49,9 @@ struct PlaySummary {
 };
 
 PlaySummary RunPlay(const PlayOptions& options);
+
+// The provenance header of the rollout file of `options`: its config is the options that decide
+// the result (not the thread count), so `mtac play` can skip an up-to-date file.
+ArtifactHeader PlayHeader(const PlayOptions& options);
 
 }  // namespace mtac::stages

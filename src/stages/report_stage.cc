@@ -1,6 +1,7 @@
 #include "stages/report_stage.h"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "report/report_readme.h"
 #include "report/report_text.h"
 #include "report/results_table.h"
+#include "report/sim_to_sim.h"
 #include "report/terrain_tables.h"
 #include "report/tracking_figures.h"
 #include "report/training_plots.h"
@@ -72,6 +74,14 @@ ReportSummary RunReport(const ReportOptions& options) {
   const std::vector<report::TrackingFigure> figures =
       report::PlanTrackingFigures(e, terrains, paper);
   report::ReportInputs inputs = report::ReadReportInputs(e, options.profiles_dir);
+  std::optional<report::SimToSim> sim_to_sim;
+  ThrowUnless(options.tracking.empty() || !options.sim_to_sim.empty(),
+              "report: --tracking needs --sim-to-sim (the tracking table is part of it)");
+  if (!options.sim_to_sim.empty()) {
+    std::vector<report::TrackingRun> runs;
+    for (const auto& path : options.tracking) runs.push_back(report::ReadTrackingRun(path));
+    sim_to_sim = report::CompareEngines(e, cells, report::ReadEvaluation(options.sim_to_sim), runs);
+  }
 
   ReportSummary summary;
   summary.num_trials = static_cast<int64_t>(e.trials.size());
@@ -87,6 +97,17 @@ ReportSummary RunReport(const ReportOptions& options) {
     write(stem + ".csv", report::ToCsv(r.table));
   }
   write("completion_rates.csv", report::ToCsv(raw));
+  if (sim_to_sim) {
+    sim_to_sim->completion.caption = "Sim-to-sim: completion in Simbody and MuJoCo";
+    write("table_sim_to_sim.md", report::ToMarkdown(sim_to_sim->completion));
+    write("table_sim_to_sim.tex", report::ToLatex(sim_to_sim->completion));
+    write("table_sim_to_sim.csv", report::ToCsv(sim_to_sim->completion));
+    if (!sim_to_sim->tracking.rows.empty()) {
+      sim_to_sim->tracking.caption = "Sim-to-sim: velocity tracking on flat ground";
+      write("table_sim_to_sim_tracking.md", report::ToMarkdown(sim_to_sim->tracking));
+      write("table_sim_to_sim_tracking.csv", report::ToCsv(sim_to_sim->tracking));
+    }
+  }
   for (const auto& r : reports) {
     const auto png = options.out / ("completion_" + report::Slug(r.type) + ".png");
     report::WriteCompletionChart(
@@ -144,8 +165,18 @@ ReportSummary RunReport(const ReportOptions& options) {
   }
   const report::ReplayPlan replays = WriteReplayMedia(
       options.in, options.out, report::PlanReplays(e, terrains), summary.files, inputs.notes);
-  const report::ReadmeSources sources{options.in,           options.out,        options.paper,
-                                      options.profiles_dir, options.conclusion, conclusion};
+  report::ReadmeSources sources;
+  sources.in = options.in;
+  sources.out = options.out;
+  sources.paper = options.paper;
+  sources.profiles_dir = options.profiles_dir;
+  sources.conclusion_file = options.conclusion;
+  sources.conclusion = conclusion;
+  if (sim_to_sim) {
+    sources.sim_to_sim = report::SimToSimSection(*sim_to_sim, options.sim_to_sim);
+    sources.sim_to_sim_file = options.sim_to_sim;
+    sources.tracking_files = options.tracking;
+  }
   write("README.md", report::ReportReadme(sources, e, cells, reports, figures, replays, inputs,
                                           have_curves, paper));
   summary.notes = inputs.notes;

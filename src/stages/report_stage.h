@@ -24,6 +24,10 @@ struct ReportOptions {
   // A Markdown file of conclusions written for the reader (empty: none): its text becomes the
   // README's "Conclusion" section, before the tables, verbatim.
   std::filesystem::path conclusion;
+  // The same sweep's evaluation in MuJoCo (empty: none) and `mtac play` files of the flat walker
+  // in both engines: the "Sim-to-sim" section and its tables (report/sim_to_sim.h).
+  std::filesystem::path sim_to_sim;
+  std::vector<std::filesystem::path> tracking;
 };
 
 struct ReportSummary {

@@ -170,6 +170,44 @@ TEST_CASE("a trial's result does not depend on how many trials share its batch",
         among.ReadArray<double>("/trials/distance_m").data[0]);
 }
 
+TEST_CASE("in MuJoCo, evaluate runs the same trials and records the engine in its config",
+          "[stages][evaluate][mjsim]") {
+  Fixture f;
+  auto sweep = f.Sweep();
+  EvaluateOptions o;
+  o.quiet = true;
+  o.out = f.dir / "simbody.h5";
+  RunEvaluate(sweep, mtac::config::ToYaml(sweep), o);
+  sweep.trial.engine = "mujoco";
+  const auto run = [&](int threads, const fs::path& out) {
+    o.num_threads = threads;
+    o.out = out;
+    return RunEvaluate(sweep, mtac::config::ToYaml(sweep), o);
+  };
+  const EvaluateSummary s = run(1, f.dir / "mujoco1.h5");
+  run(2, f.dir / "mujoco2.h5");
+  REQUIRE(s.num_trials == 16);
+  const mtac::h5::Reader a(f.dir / "simbody.h5"), m1(f.dir / "mujoco1.h5"),
+      m2(f.dir / "mujoco2.h5");
+  // The same trial plan: courses, starts, policy files.
+  CHECK(a.ReadStrings("/trials/course_name") == m1.ReadStrings("/trials/course_name"));
+  CHECK(a.ReadArray<double>("/trials/start_y_offset_m").data ==
+        m1.ReadArray<double>("/trials/start_y_offset_m").data);
+  CHECK(a.ReadStrings("/trials/policy_file") == m1.ReadStrings("/trials/policy_file"));
+  // Another engine: other trajectories; independent of the thread count.
+  CHECK(a.ReadArray<float>("/rollouts/joint_pos_rad").data !=
+        m1.ReadArray<float>("/rollouts/joint_pos_rad").data);
+  CHECK(m1.ReadArray<float>("/rollouts/joint_pos_rad").data ==
+        m2.ReadArray<float>("/rollouts/joint_pos_rad").data);
+  CHECK(m1.ReadArray<double>("/trials/distance_m").data ==
+        m2.ReadArray<double>("/trials/distance_m").data);
+  for (double d : m1.ReadArray<double>("/trials/distance_m").data) CHECK(std::isfinite(d));
+  CHECK(m1.GetStringAttribute("/", "config_yaml").find("engine: \"mujoco\"") != std::string::npos);
+  // The engine is part of the evaluation's identity: a Simbody file is not up to date for it.
+  CHECK(mtac::eval::EvaluateHeader(sweep, mtac::config::ToYaml(sweep)).config_yaml !=
+        a.GetStringAttribute("/", "config_yaml"));
+}
+
 TEST_CASE("with look-ahead steering the logged command is the yaw rate the policy observed",
           "[stages][evaluate]") {
   Fixture f;

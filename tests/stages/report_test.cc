@@ -80,6 +80,9 @@ struct FileOptions {
   std::string schema = "mtac.evaluation";
   std::string skip;                                  // a dataset left out
   std::function<void(h5::Writer&)> extra = nullptr;  // written after the rest
+  std::string config_yaml = "name: tiny\nrows: {num_trials: 3}\n";
+  std::vector<bool> success;  // per trial of kTrials; empty: kTrials' own
+  uint64_t seed = 5;
 };
 
 void WriteEvaluation(const testing::TempDir& dir, const std::filesystem::path& path,
@@ -91,8 +94,8 @@ void WriteEvaluation(const testing::TempDir& dir, const std::filesystem::path& p
   ArtifactHeader header;
   header.schema = o.schema;
   header.stage = "evaluate";
-  header.config_yaml = "name: tiny\nrows: {num_trials: 3}\n";
-  header.seed = 5;
+  header.config_yaml = o.config_yaml;
+  header.seed = o.seed;
   WriteProvenance(w, header);
   w.SetAttribute(
       "/", "input_paths",
@@ -126,7 +129,7 @@ void WriteEvaluation(const testing::TempDir& dir, const std::filesystem::path& p
     policy_file.push_back(t.policy == 0   ? (dir / "stairs.h5").string()
                           : t.policy == 1 ? (dir / "generalist.h5").string()
                                           : (dir / "mtac.h5").string());
-    success.push_back(t.success ? 1 : 0);
+    success.push_back((o.success.empty() ? t.success : o.success[i]) ? 1 : 0);
     outcome.push_back(t.outcome);
     time.push_back(t.success ? 10.0 + t.trial : kNaN);
     duration.push_back(12.0);
@@ -358,4 +361,89 @@ TEST_CASE("report rejects bad input with one error and writes nothing", "[stages
   o.paper = dir / "paper.yaml";
   testing::WriteText(o.paper, "results:\n  - {table: 1, policy_label: MTAC, terrain: stairs}\n");
   fails_with(o.paper.string() + ": results[0].terrain: unknown key");
+}
+
+namespace {
+
+// A `mtac play` file as the sim-to-sim tracking table reads it.
+void WriteFakePlay(const std::filesystem::path& path, const std::filesystem::path& policy,
+                   const std::string& engine, double vx, double error, int falls) {
+  h5::Writer w(path);
+  ArtifactHeader header;
+  header.schema = "mtac.rollout";
+  header.stage = "play";
+  WriteProvenance(w, header);
+  w.SetAttribute("/", "input_paths", std::vector<std::string>{policy.string()});
+  w.SetAttribute("/", "engine", engine);
+  w.SetAttribute("/", "command", std::vector<double>{vx, 0.0, 0.0});
+  w.SetAttribute("/", "duration_s", 10.0);
+  std::vector<uint8_t> fell(4, 0);
+  for (int i = 0; i < falls; ++i) fell[i] = 1;
+  w.WriteArray("/summary/fell", fell);
+  w.WriteScalar("/summary/mean_abs_vx_error_mps", error);
+  w.WriteScalar("/summary/mean_lin_vel_error_mps", error + 0.05);
+  w.Commit();
+}
+
+}  // namespace
+
+TEST_CASE("report puts the same sweep's MuJoCo evaluation beside it, cell by cell",
+          "[stages][report]") {
+  testing::TempDir dir("report_sim_to_sim");
+  ReportOptions o = Options(dir);
+  WriteEvaluation(dir, o.in);
+  // In MuJoCo: the expert's stairs 100 % trials all fail, the 50 % ones still finish.
+  std::vector<bool> success;
+  for (const TrialSpec& t : kTrials) success.push_back(t.success);
+  success[2] = success[4] = false;
+  o.sim_to_sim = dir / "mujoco.h5";
+  WriteEvaluation(dir, o.sim_to_sim,
+                  {.config_yaml = "name: tiny\ntrial: {engine: mujoco}\n", .success = success});
+  WriteFakePlay(dir / "flat_simbody.h5", dir / "flat.h5", "simbody", 0.5, 0.11, 0);
+  WriteFakePlay(dir / "flat_mujoco.h5", dir / "flat.h5", "mujoco", 0.5, 0.14, 1);
+  o.tracking = {dir / "flat_simbody.h5", dir / "flat_mujoco.h5"};
+  RunReport(o);
+  const auto table = testing::ReadCsvRecords(testing::ReadText(o.out / "table_sim_to_sim.csv"));
+  REQUIRE(table.size() == 1 + 5);  // header, 5 cells
+  CHECK(table[0][4] == "Simbody");
+  CHECK(table[0][5] == "MuJoCo");
+  // The expert on stairs 100 %: 2 of 3 in Simbody, none in MuJoCo, the 2 discordant pairs.
+  const auto& row = table[2];
+  CHECK(row[0] == "MTAC (stairs.h5)");
+  CHECK(row[2] == "100%");
+  CHECK(row[4].rfind("2 / 3", 0) == 0);
+  CHECK(row[5].rfind("0 / 3", 0) == 0);
+  CHECK(row[6] == "3");
+  CHECK(row[7] == "2");
+  CHECK(row[8] == "0");
+  CHECK(row[9] == "0.5");
+  const auto tracking =
+      testing::ReadCsvRecords(testing::ReadText(o.out / "table_sim_to_sim_tracking.csv"));
+  REQUIRE(tracking.size() == 2);
+  CHECK(tracking[1][1] == "0.50");
+  CHECK(tracking[1][3] == "0.110");
+  CHECK(tracking[1][4] == "0.140");
+  CHECK(tracking[1][7] == "0, 1");
+  const std::string readme = testing::ReadText(o.out / "README.md");
+  CHECK(readme.find("## Sim-to-sim: Simbody and MuJoCo") != std::string::npos);
+  CHECK(readme.find("--sim-to-sim " + o.sim_to_sim.string()) != std::string::npos);
+
+  // Wrong inputs: one error naming the file, nothing written.
+  const auto fails_with = [&](const std::string& message) {
+    INFO(message);
+    std::filesystem::remove_all(o.out);
+    CHECK_THROWS_WITH(RunReport(o), Catch::Contains(message));
+    CHECK_FALSE(std::filesystem::exists(o.out));
+  };
+  o.tracking = {dir / "flat_simbody.h5"};
+  fails_with((dir / "flat_simbody.h5").string() +
+             ": no mujoco run of the same policy and command to compare with");
+  o.tracking.clear();
+  o.sim_to_sim = o.in;
+  fails_with(o.in.string() + ": its trials ran in simbody; expected mujoco");
+  o.sim_to_sim = dir / "other.h5";
+  WriteEvaluation(
+      dir, o.sim_to_sim,
+      {.config_yaml = "name: tiny\ntrial: {engine: mujoco}\n", .success = success, .seed = 9});
+  fails_with("expected the same sweep as");
 }

@@ -1,0 +1,195 @@
+#include "report/sim_to_sim.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.h"
+#include "core/hdf5_file.h"
+#include "core/provenance.h"
+#include "eval/difficulty_scale.h"
+#include "eval/sign_test.h"
+#include "report/report_text.h"
+
+namespace mtac::report {
+namespace {
+
+std::string Count(const Cell& c) {
+  return std::to_string(c.successes) + " / " + std::to_string(c.trials()) + " " +
+         IntervalText(c.interval);
+}
+
+std::string Difficulty(double scale) { return std::isnan(scale) ? "held-out" : Percent(scale); }
+
+}  // namespace
+
+std::string EvaluationEngine(const Evaluation& e) {
+  // Only the one key: the rest of an older sweep config need not load with today's schema.
+  try {
+    const YAML::Node root = YAML::Load(e.provenance.config_yaml);
+    if (!root.IsMap() || !root["trial"] || !root["trial"].IsMap() || !root["trial"]["engine"])
+      return "simbody";
+    return root["trial"]["engine"].as<std::string>();
+  } catch (const YAML::Exception& error) {
+    throw Error(e.path.string() + ": config_yaml: " + error.what());
+  }
+}
+
+TrackingRun ReadTrackingRun(const std::filesystem::path& path) {
+  const h5::Reader r = h5::Reader::OpenArtifact(path, "mtac.rollout", 1);
+  TrackingRun run;
+  run.path = path;
+  const Provenance p = ReadProvenance(r);
+  ThrowUnless(!p.input_paths.empty(), path.string() + ": no policy among its recorded inputs");
+  run.policy_file = p.input_paths[0];
+  // Play files from before the engine attribute were Simbody runs.
+  run.engine = r.HasAttribute("/", "engine") ? r.GetStringAttribute("/", "engine") : "simbody";
+  const std::vector<double> command = r.GetDoublesAttribute("/", "command");
+  ThrowUnless(command.size() == 3, path.string() + ": attribute command: expected 3 values");
+  run.command_vx_mps = command[0];
+  run.duration_s = r.GetDoubleAttribute("/", "duration_s");
+  const auto fell = r.ReadArray<uint8_t>("/summary/fell").data;
+  run.num_episodes = static_cast<int64_t>(fell.size());
+  run.num_falls = std::count(fell.begin(), fell.end(), uint8_t{1});
+  run.mean_abs_vx_error_mps = r.ReadScalar<double>("/summary/mean_abs_vx_error_mps");
+  run.mean_lin_vel_error_mps = r.ReadScalar<double>("/summary/mean_lin_vel_error_mps");
+  return run;
+}
+
+SimToSim CompareEngines(const Evaluation& simbody, const std::vector<Cell>& simbody_cells,
+                        const Evaluation& mujoco, const std::vector<TrackingRun>& tracking) {
+  const auto expect_engine = [](const Evaluation& e, const std::string& engine) {
+    const std::string got = EvaluationEngine(e);
+    ThrowUnless(got == engine, e.path.string() + ": its trials ran in " + got + "; expected " +
+                                   engine + " for the sim-to-sim table");
+  };
+  expect_engine(simbody, "simbody");
+  expect_engine(mujoco, "mujoco");
+  ThrowUnless(simbody.name == mujoco.name && simbody.provenance.seed == mujoco.provenance.seed,
+              mujoco.path.string() + ": sweep " + mujoco.name + " (seed " +
+                  std::to_string(mujoco.provenance.seed) + "), expected the same sweep as " +
+                  simbody.path.string() + " (" + simbody.name + ", seed " +
+                  std::to_string(simbody.provenance.seed) + ")");
+  const std::vector<Cell> mujoco_cells = GroupCells(mujoco);
+  SimToSim s;
+  Table& t = s.completion;
+  t.header = {"policy", "terrain",      "difficulty",  "Vel. (m/s)", "Simbody",  "MuJoCo",
+              "pairs",  "Simbody only", "MuJoCo only", "p (sign)",   "intervals"};
+  t.align = {Align::kLeft,  Align::kLeft,  Align::kRight, Align::kRight, Align::kLeft, Align::kLeft,
+             Align::kRight, Align::kRight, Align::kRight, Align::kRight, Align::kLeft};
+  for (const Cell& a : simbody_cells) {
+    const std::string& name = simbody.policies[a.policy].name;
+    const Cell* b = nullptr;
+    for (const Cell& c : mujoco_cells)
+      if (mujoco.policies[c.policy].name == name && c.terrain_type == a.terrain_type &&
+          eval::SameDifficultyScale(c.difficulty_scale, a.difficulty_scale) &&
+          std::abs(c.velocity_mps - a.velocity_mps) <= 1e-9)
+        b = &c;
+    if (!b) continue;
+    std::map<int32_t, size_t> b_row;  // by trial index
+    for (size_t row : b->rows) b_row[mujoco.trials.trial[row]] = row;
+    int64_t pairs = 0, a_only = 0, b_only = 0;
+    for (size_t row : a.rows) {
+      const auto it = b_row.find(simbody.trials.trial[row]);
+      if (it == b_row.end()) continue;
+      ThrowUnless(simbody.trials.course_name[row] == mujoco.trials.course_name[it->second] &&
+                      simbody.trials.policy_file[row] == mujoco.trials.policy_file[it->second],
+                  mujoco.path.string() + ": trial " + std::to_string(simbody.trials.trial[row]) +
+                      " of " + name + " on " + a.terrain_type +
+                      " ran another course or policy file than in " + simbody.path.string());
+      ++pairs;
+      const bool ok_a = simbody.trials.success[row] != 0,
+                 ok_b = mujoco.trials.success[it->second] != 0;
+      a_only += ok_a && !ok_b;
+      b_only += !ok_a && ok_b;
+    }
+    const bool apart = a.interval.lower > b->interval.upper || b->interval.lower > a.interval.upper;
+    // The paper's label and the file: "MTAC (stairs.h5)".
+    const std::string label =
+        simbody.policies[a.policy].label + " (" +
+        std::filesystem::path(simbody.trials.policy_file[a.rows.front()]).filename().string() + ")";
+    t.AddRow({label, a.terrain_type == "test_map" ? "test map" : a.terrain_type,
+              Difficulty(a.difficulty_scale), Format("%.2f", a.velocity_mps), Count(a), Count(*b),
+              std::to_string(pairs), std::to_string(a_only), std::to_string(b_only),
+              Format("%.3g", eval::SignTestPValue(a_only, b_only)), apart ? "apart" : "overlap"});
+    ++s.cells;
+    if (apart)
+      s.apart.push_back(a.terrain_type + " " + Difficulty(a.difficulty_scale) + " " +
+                        Format("%.2f", a.velocity_mps) + " m/s, " + label + ": " +
+                        std::to_string(a.successes) + "/" + std::to_string(a.trials()) +
+                        " in Simbody, " + std::to_string(b->successes) + "/" +
+                        std::to_string(b->trials()) + " in MuJoCo");
+  }
+  ThrowUnless(s.cells > 0,
+              mujoco.path.string() + ": no cell in common with " + simbody.path.string());
+
+  Table& k = s.tracking;
+  k.header = {"policy",
+              "command v_x (m/s)",
+              "episodes x s",
+              "Simbody |v_x error| (m/s)",
+              "MuJoCo |v_x error| (m/s)",
+              "Simbody |v_xy error| (m/s)",
+              "MuJoCo |v_xy error| (m/s)",
+              "falls (Simbody, MuJoCo)"};
+  k.align = {Align::kLeft,  Align::kRight, Align::kRight, Align::kRight,
+             Align::kRight, Align::kRight, Align::kRight, Align::kRight};
+  std::map<std::tuple<std::string, double>, std::pair<const TrackingRun*, const TrackingRun*>> runs;
+  std::vector<std::tuple<std::string, double>> order;
+  for (const TrackingRun& run : tracking) {
+    ThrowUnless(run.engine == "simbody" || run.engine == "mujoco",
+                run.path.string() + ": engine '" + run.engine + "', expected simbody or mujoco");
+    const auto key = std::make_tuple(run.policy_file, run.command_vx_mps);
+    if (!runs.count(key)) order.push_back(key);
+    auto& slot = run.engine == "simbody" ? runs[key].first : runs[key].second;
+    ThrowUnless(slot == nullptr, run.path.string() + ": a second " + run.engine + " run of " +
+                                     run.policy_file + " at this command");
+    slot = &run;
+  }
+  for (const auto& key : order) {
+    const auto [a, b] = runs[key];
+    if (!a || !b)
+      throw Error((a ? a : b)->path.string() + ": no " + (a ? "mujoco" : "simbody") +
+                  " run of the same policy and command to compare with");
+    k.AddRow({std::get<0>(key), Format("%.2f", std::get<1>(key)),
+              std::to_string(a->num_episodes) + " x " + Format("%g", a->duration_s),
+              Format("%.3f", a->mean_abs_vx_error_mps), Format("%.3f", b->mean_abs_vx_error_mps),
+              Format("%.3f", a->mean_lin_vel_error_mps), Format("%.3f", b->mean_lin_vel_error_mps),
+              std::to_string(a->num_falls) + ", " + std::to_string(b->num_falls)});
+  }
+  return s;
+}
+
+std::string SimToSimSection(const SimToSim& s, const std::filesystem::path& mujoco_file) {
+  std::ostringstream o;
+  o << "## Sim-to-sim: Simbody and MuJoCo\n\n"
+    << "The same trials (same sweep, courses and starts) run in MuJoCo 2.2.2 (`"
+    << mujoco_file.string()
+    << "`, `mtac evaluate --engine mujoco`): the same robot, PD law, torque limits, control "
+       "period and physics step, the terrain as a 1 cm height field sampled from the same "
+       "collision mesh (docs/simulation.md, \"MuJoCo\"). The policies were trained in Simbody "
+       "only. \"Simbody only\" / \"MuJoCo only\" count the paired trials finished in one engine "
+       "and not the other; p is the exact sign test on them; \"intervals\" says whether the two "
+       "95 % Wilson intervals are apart.\n\n"
+    << ToMarkdown(s.completion) << "\n";
+  if (s.apart.empty()) {
+    o << "In all " << s.cells << " cells the two engines' intervals overlap.\n\n";
+  } else {
+    o << "Cells whose intervals are apart (" << s.apart.size() << " of " << s.cells
+      << "; explained in docs/findings.md, \"Sim-to-sim\"):\n\n";
+    for (const auto& line : s.apart) o << "- " << line << "\n";
+    o << "\n";
+  }
+  if (!s.tracking.rows.empty())
+    o << "### Velocity tracking on flat ground (`mtac play`)\n\n"
+      << "Mean over the live control steps of every episode; a fall ends an episode's "
+         "steps.\n\n"
+      << ToMarkdown(s.tracking) << "\n";
+  return o.str();
+}
+
+}  // namespace mtac::report
