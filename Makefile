@@ -88,7 +88,7 @@ evaluate: high-level expert-generalist
 # stepping the robots, and the flat walker's velocity tracking at 0.5 and 1.0 m/s in both engines.
 SIM_TO_SIM_FILE := artifacts/eval/$(RUN_NAME)_mujoco.h5
 TRACKING_SPEEDS := 0.5 1.0
-TRACKING_FLAGS := $(if $(filter smoke,$(PROFILE)),--episodes 2 --duration 2,--episodes 8 --duration 20)
+TRACKING_FLAGS := $(if $(filter smoke,$(PROFILE)),--episodes 2 --duration 2,--episodes 2 --duration 20)
 TRACKING_FILES := $(foreach e,simbody mujoco,$(foreach v,$(TRACKING_SPEEDS),artifacts/eval/flat_$(e)_$(v)mps$(SUFFIX).h5))
 sim-to-sim: evaluate
 	$(MTAC) evaluate --config configs/sweeps/$(SWEEP).yaml --profile $(PROFILE) --engine mujoco \

@@ -10,6 +10,7 @@
 
 #include "bench/contact_work_summary.h"
 #include "core/rng.h"
+#include "mjsim/mujoco_physics.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
 #include "terrain/generators.h"
@@ -96,8 +97,11 @@ void Drive(sim::RobotBatch& batch, int control_steps, uint64_t seed) {
 
 TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
                   const terrain::Heightfield& field, const std::string& kind, int threads,
-                  const SimBenchOptions& options) {
+                  const SimBenchOptions& options, bool mujoco = false) {
   sim::RobotBatch batch(model, &field, options.num_robots, threads);
+  if (mujoco)
+    batch.set_external_physics(
+        std::make_unique<mjsim::MujocoPhysics>(model, batch.surface(), options.num_robots));
   PlaceRobots(batch, field);
   const double control_dt = model->config.dt_s * model->config.decimation;
   Drive(batch, static_cast<int>(0.2 / control_dt), 1);  // settle (not timed)
@@ -108,7 +112,7 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   TimingResult r;
   r.terrain = kind;
-  r.surface = model->config.contact.terrain_surface;
+  r.surface = mujoco ? "mujoco" : model->config.contact.terrain_surface;
   r.threads = batch.num_threads();
   const double robot_control_steps = static_cast<double>(steps) * options.num_robots;
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
@@ -220,12 +224,15 @@ int RunSimBench(const SimBenchOptions& options) {
     const terrain::Heightfield field = MakeTerrain(kind);
     for (const auto& m : {model, bilinear}) {
       if (kind == "flat" && m == bilinear) continue;
-      const TimingResult one = Time(m, field, kind, 1, options);
-      timings.push_back(one);
-      if (all > 1) {
-        TimingResult many = Time(m, field, kind, all, options);
-        many.speedup = many.sim_s_per_wall_s / one.sim_s_per_wall_s;
-        timings.push_back(many);
+      for (const bool mujoco : {false, true}) {
+        if (mujoco && (!options.mujoco || m == bilinear)) continue;
+        const TimingResult one = Time(m, field, kind, 1, options, mujoco);
+        timings.push_back(one);
+        if (all > 1) {
+          TimingResult many = Time(m, field, kind, all, options, mujoco);
+          many.speedup = many.sim_s_per_wall_s / one.sim_s_per_wall_s;
+          timings.push_back(many);
+        }
       }
     }
   }
@@ -278,7 +285,7 @@ int RunSimBench(const SimBenchOptions& options) {
   std::printf("(us per step: per robot on one core = wall time x threads / robot steps)\n");
   std::printf("contact work per physics step (single-thread runs):\n");
   for (const auto& t : timings)
-    if (t.threads == 1)
+    if (t.threads == 1 && t.surface != "mujoco")
       std::printf("  %-7s %-8s %s\n", t.terrain.c_str(), t.surface.c_str(),
                   ToText(t.contact).c_str());
   std::printf("peak resident memory per robot (1024 robots): %.1f kB\n", kb_per_robot);

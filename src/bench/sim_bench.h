@@ -10,6 +10,7 @@
 // robots together), the speed-up, and the peak resident memory per robot. It also measures the
 // accuracy of the implicit contact at 2 and 5 ms against an explicit 0.1 ms reference run of the
 // same contact law (RMS of base height and of per-foot vertical force). About 20 s.
+// `--mujoco` adds MuJoCo's timings (the sim-to-sim engine, evaluation only).
 
 #include <string>
 
@@ -21,6 +22,9 @@ struct SimBenchOptions {
   int num_robots = 128;  // robots per timing run
   double sim_seconds = 2.0;  // simulated time per timing run (after 0.2 s of settling)
   std::string urdf = "configs/robots/anymal_c.urdf";  // relative to the working directory
+  // Also time MuJoCo (mjsim/mujoco_physics.h) on each terrain, right after Simbody on the same
+  // terrain and collision surface ("mujoco" in the surface column).
+  bool mujoco = false;
 };
 
 // Runs the benchmark and prints the result on stdout; returns the process exit status (0).

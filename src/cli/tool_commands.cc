@@ -58,6 +58,8 @@ void AddBenchCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sim->add_option("--urdf", sim_options->urdf, "Robot description");
   sim->add_flag("--json", sim_options->json, "Print JSON");
+  sim->add_flag("--mujoco", sim_options->mujoco,
+                "Also time MuJoCo (the sim-to-sim engine) after Simbody on each terrain");
   sim->callback([sim_options] {
     if (const int status = bench::RunSimBench(*sim_options); status != 0) std::exit(status);
   });

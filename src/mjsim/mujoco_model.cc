@@ -1,15 +1,31 @@
 #include "mjsim/mujoco_model.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include "core/error.h"
 
 namespace mtac::mjsim {
+namespace {
+
+// MuJoCo's warnings go to stderr, the first one only, instead of MUJOCO_LOG.TXT in the working
+// directory: the engine reads the warning counters itself (mujoco_physics.cc).
+void Warning(const char* message) {
+  static std::atomic<bool> shown{false};
+  if (!shown.exchange(true))
+    std::fprintf(stderr, "mujoco: warning: %s (further MuJoCo warnings not shown)\n", message);
+}
+
+}  // namespace
 
 MujocoModel::MujocoModel(const std::string& xml, const sim::RobotModel& robot,
                          const std::string& source,
                          const std::vector<HeightFieldData>& height_fields) {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = Warning; });
   // The MJCF reaches the compiler through a virtual file system: nothing is written to disk.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

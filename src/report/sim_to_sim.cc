@@ -23,6 +23,27 @@ std::string Count(const Cell& c) {
          IntervalText(c.interval);
 }
 
+// Two-sided 95 % quantile of Student's t with `df` degrees of freedom (1.96 beyond 30).
+double StudentT95(int64_t df) {
+  static const double kT[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                              2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                              2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                              2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  return df >= 1 && df <= 30 ? kT[df - 1] : 1.96;
+}
+
+// "0.168 +- 0.012"; without the interval when there is one episode, or when every episode ran
+// the same trajectory (play's episodes differ only where something random does).
+std::string MeanAndHalfWidth(const TrackingRun& run) {
+  const auto [lo, hi] =
+      std::minmax_element(run.episode_vx_error_mps.begin(), run.episode_vx_error_mps.end());
+  const bool identical = lo != run.episode_vx_error_mps.end() && *hi - *lo < 1e-12;
+  return Format("%.3f", run.mean_abs_vx_error_mps) +
+         (std::isnan(run.vx_error_half_width_mps) ? ""
+          : identical                             ? " (episodes identical)"
+                      : " +- " + Format("%.3f", run.vx_error_half_width_mps));
+}
+
 std::string Difficulty(double scale) { return std::isnan(scale) ? "held-out" : Percent(scale); }
 
 }  // namespace
@@ -57,6 +78,35 @@ TrackingRun ReadTrackingRun(const std::filesystem::path& path) {
   run.num_falls = std::count(fell.begin(), fell.end(), uint8_t{1});
   run.mean_abs_vx_error_mps = r.ReadScalar<double>("/summary/mean_abs_vx_error_mps");
   run.mean_lin_vel_error_mps = r.ReadScalar<double>("/summary/mean_lin_vel_error_mps");
+  // Per episode, from the rollout: time x episode (x 3).
+  const auto alive = r.ReadArray<uint8_t>("/rollout/alive");
+  const auto v = r.ReadArray<double>("/rollout/v_GB_B");
+  const auto cmd = r.ReadArray<double>("/rollout/command");
+  const size_t n = static_cast<size_t>(run.num_episodes);
+  ThrowUnless(alive.dims.size() == 2 && alive.dims[1] == n &&
+                  v.data.size() == 3 * alive.data.size() && cmd.data.size() == v.data.size(),
+              path.string() + ": /rollout/alive, v_GB_B and command do not match /summary/fell");
+  const size_t steps = alive.dims[0];
+  double sum = 0.0, sum2 = 0.0;
+  for (size_t e = 0; e < n; ++e) {
+    double total = 0.0;
+    int64_t live = 0;
+    for (size_t t = 0; t < steps; ++t) {
+      if (!alive.data[t * n + e]) continue;
+      total += std::abs(v.data[3 * (t * n + e)] - cmd.data[3 * (t * n + e)]);
+      ++live;
+    }
+    const double mean = live > 0 ? total / static_cast<double>(live) : std::nan("");
+    run.episode_vx_error_mps.push_back(mean);
+    sum += mean;
+    sum2 += mean * mean;
+  }
+  const double m = sum / static_cast<double>(n);
+  run.vx_error_half_width_mps =
+      n < 2 ? std::nan("")
+            : StudentT95(static_cast<int64_t>(n) - 1) *
+                  std::sqrt(std::max(0.0, (sum2 - n * m * m) / static_cast<double>(n - 1)) /
+                            static_cast<double>(n));
   return run;
 }
 
@@ -157,8 +207,8 @@ SimToSim CompareEngines(const Evaluation& simbody, const std::vector<Cell>& simb
                   " run of the same policy and command to compare with");
     k.AddRow({std::get<0>(key), Format("%.2f", std::get<1>(key)),
               std::to_string(a->num_episodes) + " x " + Format("%g", a->duration_s),
-              Format("%.3f", a->mean_abs_vx_error_mps), Format("%.3f", b->mean_abs_vx_error_mps),
-              Format("%.3f", a->mean_lin_vel_error_mps), Format("%.3f", b->mean_lin_vel_error_mps),
+              MeanAndHalfWidth(*a), MeanAndHalfWidth(*b), Format("%.3f", a->mean_lin_vel_error_mps),
+              Format("%.3f", b->mean_lin_vel_error_mps),
               std::to_string(a->num_falls) + ", " + std::to_string(b->num_falls)});
   }
   return s;
@@ -186,8 +236,10 @@ std::string SimToSimSection(const SimToSim& s, const std::filesystem::path& mujo
   }
   if (!s.tracking.rows.empty())
     o << "### Velocity tracking on flat ground (`mtac play`)\n\n"
-      << "Mean over the live control steps of every episode; a fall ends an episode's "
-         "steps.\n\n"
+      << "Mean over the live control steps of every episode (a fall ends an episode's steps); "
+         "+- the half width of the 95 % t interval over the episodes' own means. Play's episodes "
+         "start alike and no noise is added, so they are identical copies in each engine: the "
+         "difference between the engines is the finding, not its interval.\n\n"
       << ToMarkdown(s.tracking) << "\n";
   return o.str();
 }

@@ -29,6 +29,10 @@ struct TrackingRun {
   int64_t num_falls = 0;
   double mean_abs_vx_error_mps = 0.0;
   double mean_lin_vel_error_mps = 0.0;
+  // Each episode's mean |v_x error| over its live steps (from /rollout), and the half width of
+  // the 95 % t interval of their mean (NaN for fewer than 2 episodes).
+  std::vector<double> episode_vx_error_mps;
+  double vx_error_half_width_mps = 0.0;
 };
 // Reads and checks one play file (schema mtac.rollout); errors name the file and what is missing.
 TrackingRun ReadTrackingRun(const std::filesystem::path& path);

@@ -112,6 +112,38 @@ TEST_CASE("a MuJoCo batch maps mtac's base velocities both ways and moves its wi
   for (double x : d.q) CHECK(std::isfinite(x));
 }
 
+TEST_CASE("dropped onto a stair edge in a MuJoCo batch, the robot rests as in Simbody", "[mjsim]") {
+  // mujoco_model_test's stair edge (a 0.1 m step up at x = 0.3, 2 cm cells), here through the
+  // batch's moving 1 cm window: the front feet on the upper step, the hind feet below.
+  const auto robot = Anymal();
+  const terrain::Heightfield field =
+      testing::MakeField(301, 301, 0.02, [](double x, double) { return x > 0.3 ? 0.1 : 0.0; });
+  MujocoBatch mj(robot, &field, 1);
+  sim::RobotBatch simbody(robot, &field, 1, 1);
+  sim::InitialState s;
+  s.p_GB_G = sim::Vec3(0, 0, 0.62);
+  s.q_GB = Eigen::Quaterniond(Eigen::AngleAxisd(-std::atan2(0.1, 0.92), sim::Vec3::UnitY()));
+  mj.batch.SetInitialState(0, s);
+  simbody.SetInitialState(0, s);
+  const int steps = static_cast<int>(5.0 / robot->config.dt_s);
+  mj.batch.StepPhysics(steps);
+  simbody.StepPhysics(steps);
+  const sim::RobotData& d = mj.batch.data(0);
+  INFO("MuJoCo base " << sim::p_GB_G(d).transpose() << ", Simbody "
+                      << sim::p_GB_G(simbody.data(0)).transpose());
+  CHECK(std::abs(sim::p_GB_G(d).x() - sim::p_GB_G(simbody.data(0)).x()) < 0.01);
+  CHECK(std::abs(sim::p_GB_G(d).z() - sim::p_GB_G(simbody.data(0)).z()) < 0.003);
+  int front_up = 0, hind_down = 0;
+  for (int f = 0; f < robot->num_feet(); ++f) {
+    const sim::Vec3& p = d.p_GF_G[f];
+    front_up += p.x() > 0.32 && std::abs(p.z() - (0.1 + 0.03)) < 0.004;
+    hind_down += p.x() < 0.0 && std::abs(p.z() - 0.03) < 0.004;
+    CHECK(d.foot_contact_force_G[f].z() > 0.0);
+  }
+  CHECK(front_up == 2);
+  CHECK(hind_down == 2);
+}
+
 TEST_CASE("the MuJoCo engine refuses a terrain smaller than its window", "[mjsim]") {
   const auto robot = Anymal();
   const terrain::Heightfield small =

@@ -78,10 +78,10 @@ constexpr int kSamples = 5;
 
 struct FileOptions {
   std::string schema = "mtac.evaluation";
-  std::string skip;                                  // a dataset left out
+  std::string skip = "";                             // a dataset left out
   std::function<void(h5::Writer&)> extra = nullptr;  // written after the rest
   std::string config_yaml = "name: tiny\nrows: {num_trials: 3}\n";
-  std::vector<bool> success;  // per trial of kTrials; empty: kTrials' own
+  std::vector<bool> success = {};  // per trial of kTrials; empty: kTrials' own
   uint64_t seed = 5;
 };
 
@@ -380,7 +380,22 @@ void WriteFakePlay(const std::filesystem::path& path, const std::filesystem::pat
   std::vector<uint8_t> fell(4, 0);
   for (int i = 0; i < falls; ++i) fell[i] = 1;
   w.WriteArray("/summary/fell", fell);
-  w.WriteScalar("/summary/mean_abs_vx_error_mps", error);
+  // 5 steps of 4 episodes; episode e tracks with |v_x error| = error + 0.01 e while alive.
+  std::vector<uint8_t> alive(5 * 4, 1);
+  std::vector<double> v(5 * 4 * 3, 0.0), command(5 * 4 * 3, 0.0);
+  for (int t = 0; t < 5; ++t)
+    for (int e = 0; e < 4; ++e) {
+      command[3 * (t * 4 + e)] = vx;
+      v[3 * (t * 4 + e)] = vx - (error + 0.01 * e);
+      if (e < falls && t >= 3) {  // a fallen episode's last steps are not live
+        alive[t * 4 + e] = 0;
+        v[3 * (t * 4 + e)] = 99.0;
+      }
+    }
+  w.WriteArray("/rollout/alive", alive.data(), {5, 4});
+  w.WriteArray("/rollout/v_GB_B", v.data(), {5, 4, 3});
+  w.WriteArray("/rollout/command", command.data(), {5, 4, 3});
+  w.WriteScalar("/summary/mean_abs_vx_error_mps", error + 0.015);
   w.WriteScalar("/summary/mean_lin_vel_error_mps", error + 0.05);
   w.Commit();
 }
@@ -421,8 +436,10 @@ TEST_CASE("report puts the same sweep's MuJoCo evaluation beside it, cell by cel
       testing::ReadCsvRecords(testing::ReadText(o.out / "table_sim_to_sim_tracking.csv"));
   REQUIRE(tracking.size() == 2);
   CHECK(tracking[1][1] == "0.50");
-  CHECK(tracking[1][3] == "0.110");
-  CHECK(tracking[1][4] == "0.140");
+  // Episode means error + {0, 0.01, 0.02, 0.03}: mean error + 0.015, sample sd 0.01291, 95 % t
+  // half width 3.182 x 0.01291 / 2 = 0.0205.
+  CHECK(tracking[1][3] == "0.125 +- 0.021");
+  CHECK(tracking[1][4] == "0.155 +- 0.021");
   CHECK(tracking[1][7] == "0, 1");
   const std::string readme = testing::ReadText(o.out / "README.md");
   CHECK(readme.find("## Sim-to-sim: Simbody and MuJoCo") != std::string::npos);
