@@ -5,6 +5,7 @@
 
 #include "eval/trial_judge.h"
 #include "eval/trial_rollout.h"
+#include "mjsim/mjcf.h"
 #include "sim/math_environment.h"
 
 namespace mtac::eval {
@@ -62,6 +63,8 @@ ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& conf
                    config.seed,
                    inputs};
   sim::StampMathEnvironment(h);
+  if (config.trial.engine == "mujoco")
+    h.math_environment.append("\n").append(mjsim::MujocoIdentity());
   return h;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <mujoco/mujoco.h>
 #include <Eigen/Geometry>
 
 namespace mtac::mjsim {
@@ -66,7 +67,11 @@ std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options) {
          "boundinertia=\"0\"/>\n"
       << "  <option timestep=\"" << Num(cfg.dt_s) << "\" gravity=\"0 0 " << Num(-cfg.gravity_mps2)
       << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"100\"/>\n"
-      << "  <size nconmax=\"300\" njmax=\"900\"/>\n";
+      << "  <size nconmax=\"300\" njmax=\"900\"/>\n"
+      // Contact stiffness: MuJoCo's time constant at 2 dt, the smallest its safety rule allows
+      // (refsafe), nearest Simbody's contact (1 / omega = 9 ms for a quarter of the robot on
+      // one foot at 1.5e5 N/m); MuJoCo's default 0.02 s is twice as soft (docs/simulation.md).
+      << "  <default>\n    <geom solref=\"" << Num(2.0 * cfg.dt_s) << " 1\"/>\n  </default>\n";
   if (!options.asset_xml.empty()) xml << "  <asset>\n" << options.asset_xml << "  </asset>\n";
   xml << "  <worldbody>\n";
   if (options.ground_plane)
@@ -82,6 +87,11 @@ std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options) {
         << Num(cfg.torque_limit_Nm) << "\"/>\n";
   xml << "  </actuator>\n</mujoco>\n";
   return xml.str();
+}
+
+std::string MujocoIdentity() {
+  return std::string("mujoco ") + mj_versionString() + ", mtac model " +
+         std::to_string(kMujocoModelVersion);
 }
 
 }  // namespace mtac::mjsim

@@ -8,8 +8,9 @@
 // semi-implicit Euler integrator, with the elliptic friction cone and impratio 100 (as MuJoCo
 // Menagerie's ANYmal C scene: with the default pyramidal cone and impratio 1 the standing robot's
 // feet creep apart under the legs' sustained tangential load and the base sinks 34 mm in 2 s;
-// with these it stands within 0.5 mm of the Simbody height, tests/mjsim). Joints and motors are in
-// body order (MuJoCo's tree order); MujocoModel maps mtac's DOF order onto them.
+// with these it stands within 0.5 mm of the Simbody height, tests/mjsim); and the contact time
+// constant at 2 dt_s (solref), as stiff as MuJoCo allows, near Simbody's contact stiffness. Joints
+// and motors are in body order (MuJoCo's tree order); MujocoModel maps mtac's DOF order onto them.
 
 #include <string>
 
@@ -25,5 +26,12 @@ struct MjcfOptions {
 };
 
 std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options = {});
+
+// The version of the MuJoCo model mtac builds (this MJCF, the terrain windows, the state
+// mapping): raised whenever a change moves MuJoCo's results. 2: contact time constant 2 dt.
+inline constexpr int kMujocoModelVersion = 2;
+// "mujoco 2.2.2, mtac model 2": what an artifact simulated in MuJoCo records beside its math
+// libraries (its fingerprint), so that a new MuJoCo or model re-runs the stage.
+std::string MujocoIdentity();
 
 }  // namespace mtac::mjsim

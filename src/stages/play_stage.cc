@@ -10,8 +10,10 @@
 #include "env/locomotion_env.h"
 #include "eval/rollout_recorder.h"
 #include "hrl/load_policy_driver.h"
+#include "mjsim/mjcf.h"
 #include "mjsim/mujoco_physics.h"
 #include "report/gait_diagram.h"
+#include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "terrain/terrain_file.h"
 
@@ -27,7 +29,10 @@ ArtifactHeader PlayHeader(const PlayOptions& o) {
          << "\ncourse: " << o.course << "\nengine: " << o.engine << "\n";
   std::vector<std::filesystem::path> inputs = {o.policy};
   if (o.terrain != "plane") inputs.push_back(o.terrain);
-  return {"mtac.rollout", 1, "play", 2, config.str(), o.seed, inputs};
+  ArtifactHeader header{"mtac.rollout", 1, "play", 2, config.str(), o.seed, inputs};
+  sim::StampMathEnvironment(header);
+  if (o.engine == "mujoco") header.math_environment.append("\n").append(mjsim::MujocoIdentity());
+  return header;
 }
 
 PlaySummary RunPlay(const PlayOptions& o) {

@@ -203,6 +203,9 @@ TEST_CASE("in MuJoCo, evaluate runs the same trials and records the engine in it
         m2.ReadArray<double>("/trials/distance_m").data);
   for (double d : m1.ReadArray<double>("/trials/distance_m").data) CHECK(std::isfinite(d));
   CHECK(m1.GetStringAttribute("/", "config_yaml").find("engine: \"mujoco\"") != std::string::npos);
+  // MuJoCo's version and mtac's MuJoCo model version are recorded with the math libraries.
+  CHECK(m1.GetStringAttribute("/", "math_environment").find("mtac model") != std::string::npos);
+  CHECK(a.GetStringAttribute("/", "math_environment").find("mujoco") == std::string::npos);
   // The engine is part of the evaluation's identity: a Simbody file is not up to date for it.
   CHECK(mtac::eval::EvaluateHeader(sweep, mtac::config::ToYaml(sweep)).config_yaml !=
         a.GetStringAttribute("/", "config_yaml"));
