@@ -7,6 +7,6 @@ add_library(mtac_stages STATIC
   terrain_stage.cc
   train_expert_stage.cc
   train_high_stage.cc)
-target_link_libraries(mtac_stages PUBLIC mtac_core mtac_terrain mtac_sim mtac_env mtac_rl
+target_link_libraries(mtac_stages PUBLIC mtac_core mtac_terrain mtac_sim mtac_mjsim mtac_env mtac_rl
                       mtac_policy mtac_eval mtac_hrl mtac_view mtac_report)
 mtac_warnings(mtac_stages)
