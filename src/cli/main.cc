@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   mtac::cli::AddTrainExpertCommand(app);
   mtac::cli::AddTrainHighCommand(app);
   mtac::cli::AddEvaluateCommand(app);
+  mtac::cli::AddMergeEvalCommand(app);
   mtac::cli::AddReportCommand(app);
   mtac::cli::AddPlayCommand(app);
   mtac::cli::AddViewCommand(app);

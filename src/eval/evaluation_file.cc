@@ -68,17 +68,43 @@ ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& conf
   return h;
 }
 
+std::vector<int64_t> ShardTrials(int index, int count, int64_t num_planned) {
+  ThrowUnless(count >= 1 && index >= 0 && index < count,
+              "evaluate: shard " + std::to_string(index) + "/" + std::to_string(count) +
+                  ": expected i/N with 0 <= i < N");
+  std::vector<int64_t> trials;
+  for (int64_t i = index; i < num_planned; i += count) trials.push_back(i);
+  return trials;
+}
+
+ArtifactHeader EvaluateShardHeader(const SweepConfig& config, const std::string& config_yaml,
+                                   int index, int count) {
+  ArtifactHeader h = EvaluateHeader(config, config_yaml);
+  h.schema = kEvaluationShardSchema;
+  h.stage = "evaluate shard " + std::to_string(index) + " of " + std::to_string(count);
+  return h;
+}
+
 void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string& config_yaml,
                      const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
                      const std::map<std::string, std::shared_ptr<const terrain::TerrainMap>>& maps,
                      const sim::RobotModel& model, double control_dt_s,
                      const std::vector<std::string>& family_names,
-                     const std::vector<std::string>& expert_names) {
+                     const std::vector<std::string>& expert_names, const ShardInfo* shard) {
   // The file: per-trial table in plan order, rollouts concatenated in the same order.
   std::vector<int> order(specs.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  WriteProvenance(w, EvaluateHeader(config, config_yaml));
+  WriteProvenance(w, shard ? EvaluateShardHeader(config, config_yaml, shard->index, shard->count)
+                           : EvaluateHeader(config, config_yaml));
   w.SetAttribute("/", "name", config.name);
+  if (shard) {
+    ThrowUnless(shard->plan_index.size() == specs.size(),
+                "evaluate: internal error: shard plan indices do not match its trials");
+    w.SetAttribute("/", "shard_index", static_cast<int64_t>(shard->index));
+    w.SetAttribute("/", "shard_count", static_cast<int64_t>(shard->count));
+    w.SetAttribute("/", "num_planned_trials", shard->num_planned_trials);
+    w.WriteArray("/trials/plan_index", shard->plan_index);
+  }
   std::vector<std::string> names, labels, patterns;
   for (const auto& p : config.policies) {
     names.push_back(p.name);

@@ -24,6 +24,23 @@ inline constexpr int64_t kEvaluationSchemaVersion = 1;
 // independent keyed trials, `stuck`, the banded test map
 inline constexpr int64_t kEvaluateStageVersion = 4;
 
+// One shard of a sweep (`mtac evaluate --shard i/N`): every N-th trial of the plan from trial i,
+// written as an evaluation file of its own schema with the plan indices of its trials, for
+// `mtac merge-eval` (docs/cluster.md). A shard is not an evaluation: the report refuses it.
+inline constexpr char kEvaluationShardSchema[] = "mtac.evaluation_shard";
+struct ShardInfo {
+  int index = 0;
+  int count = 1;
+  int64_t num_planned_trials = 0;   // of the whole sweep
+  std::vector<int64_t> plan_index;  // of each trial written, ascending
+};
+// The trial indices of shard `index` of `count` among `num_planned` trials: index, index + count...
+std::vector<int64_t> ShardTrials(int index, int count, int64_t num_planned);
+// The header of shard `index` of `count`: the evaluation's own, with the shard schema and the
+// shard in its stage name ("evaluate shard 2 of 3"), so that each shard file has its identity.
+ArtifactHeader EvaluateShardHeader(const SweepConfig& config, const std::string& config_yaml,
+                                   int index, int count);
+
 // Whether the sweep runs evaluation rows / the test map at all.
 bool RowsUsed(const SweepConfig& c);
 bool TestMapUsed(const SweepConfig& c);
@@ -45,6 +62,7 @@ void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string
                      const std::map<std::string, std::shared_ptr<const terrain::TerrainMap>>& maps,
                      const sim::RobotModel& model, double control_dt_s,
                      const std::vector<std::string>& family_names,
-                     const std::vector<std::string>& expert_names);
+                     const std::vector<std::string>& expert_names,
+                     const ShardInfo* shard = nullptr);
 
 }  // namespace mtac::eval

@@ -1,5 +1,9 @@
 #include "eval/trial_rollout.h"
 
+#include <type_traits>
+
+#include "core/error.h"
+
 namespace mtac::eval {
 
 void TrialRollout::Reserve(int64_t n) {
@@ -55,6 +59,42 @@ void TrialRollout::WriteAll(h5::Writer& w, const std::string& g,
   gather(&TrialRollout::foot_contact_, num_feet, "foot_contact");
   gather(&TrialRollout::active_expert_, 1, "active_expert");
   gather(&TrialRollout::terrain_family_, 1, "terrain_family");
+}
+
+std::vector<std::unique_ptr<TrialRollout>> TrialRollout::ReadAll(
+    const h5::Reader& r, const std::string& g, const std::vector<int64_t>& offsets,
+    const std::vector<int64_t>& lengths, int num_dofs, int num_feet) {
+  std::vector<std::unique_ptr<TrialRollout>> out;
+  for (size_t k = 0; k < offsets.size(); ++k)
+    out.push_back(std::make_unique<TrialRollout>(num_dofs, num_feet));
+  auto scatter = [&](auto member, int width, const char* name) {
+    using T = typename std::remove_reference_t<decltype(out[0].get()->*member)>::value_type;
+    // int8 datasets read back through int32 (HDF5 converts exactly).
+    using Stored = std::conditional_t<std::is_same_v<T, int8_t>, int32_t, T>;
+    const auto a = r.ReadArray<Stored>(g + "/" + name);
+    for (size_t k = 0; k < offsets.size(); ++k) {
+      const size_t begin = static_cast<size_t>(offsets[k]) * width,
+                   end = begin + static_cast<size_t>(lengths[k]) * width;
+      if (offsets[k] < 0 || lengths[k] < 0 || end > a.data.size())
+        throw Error(r.path().string() + ": dataset " + g + "/" + name +
+                    " is shorter than its trials' rollout ranges");
+      auto& dst = out[k].get()->*member;
+      dst.clear();
+      for (size_t i = begin; i < end; ++i) dst.push_back(static_cast<T>(a.data[i]));
+    }
+  };
+  scatter(&TrialRollout::t_s_, 1, "t_s");
+  scatter(&TrialRollout::p_GB_G_, 3, "p_GB_G");
+  scatter(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
+  scatter(&TrialRollout::v_GB_B_, 3, "v_GB_B");
+  scatter(&TrialRollout::w_GB_B_, 3, "w_GB_B");
+  scatter(&TrialRollout::command_, 3, "command");
+  scatter(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
+  scatter(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
+  scatter(&TrialRollout::foot_contact_, num_feet, "foot_contact");
+  scatter(&TrialRollout::active_expert_, 1, "active_expert");
+  scatter(&TrialRollout::terrain_family_, 1, "terrain_family");
+  return out;
 }
 
 }  // namespace mtac::eval

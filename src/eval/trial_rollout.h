@@ -5,6 +5,8 @@
 // under the base. Reserve() once, then Append() allocates nothing.
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/hdf5_file.h"
@@ -36,6 +38,13 @@ class TrialRollout {
   static void WriteAll(h5::Writer& writer, const std::string& group,
                        const std::vector<const TrialRollout*>& rollouts, int num_dofs,
                        int num_feet);
+  // The inverse: the rollouts at (offsets[k], lengths[k]) of the datasets under `group`, as
+  // WriteAll wrote them (merge-eval). Errors name the file and dataset.
+  static std::vector<std::unique_ptr<TrialRollout>> ReadAll(const h5::Reader& reader,
+                                                            const std::string& group,
+                                                            const std::vector<int64_t>& offsets,
+                                                            const std::vector<int64_t>& lengths,
+                                                            int num_dofs, int num_feet);
 
  private:
   int num_dofs_, num_feet_;

@@ -1,6 +1,7 @@
 # mtac::stages: the pipeline's stage entry points (config in, artifact out) and play.
 add_library(mtac_stages STATIC
   evaluate_stage.cc
+  merge_eval_stage.cc
   play_stage.cc
   report_replays.cc
   report_stage.cc

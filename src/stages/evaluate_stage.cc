@@ -26,10 +26,7 @@
 
 namespace mtac::stages {
 
-EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& config_yaml,
-                            const EvaluateOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  // Terrain files and their courses.
+SweepPlan PlanSweep(const eval::SweepConfig& config) {
   std::map<std::string, terrain::TerrainMap> maps;
   const bool rows_used = eval::RowsUsed(config);
   const bool map_used = eval::TestMapUsed(config);
@@ -40,12 +37,35 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
   eval::SweepConfig effective = config;
   if (!rows_used) effective.rows.policies.clear();
   if (!map_used) effective.test_map.policies.clear();
-  const std::vector<eval::TrialSpec> specs =
-      eval::PlanTrials(effective, maps);  // checks the courses
-  if (specs.empty())
+  SweepPlan plan;
+  plan.specs = eval::PlanTrials(effective, maps);  // checks the courses
+  if (plan.specs.empty())
     throw Error(
         "evaluate: the sweep plans no trials (rows.terrain_types, "
         "rows.difficulty_scales, rows.velocities_mps or test_map.velocities_mps is empty)");
+  for (auto& [path, map] : maps)
+    plan.maps[path] = std::make_shared<const terrain::TerrainMap>(std::move(map));
+  return plan;
+}
+
+EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& config_yaml,
+                            const EvaluateOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepPlan plan = PlanSweep(config);
+  const bool sharded = options.shard_count > 1;
+  eval::ShardInfo shard;
+  shard.index = options.shard_index;
+  shard.count = options.shard_count;
+  shard.num_planned_trials = static_cast<int64_t>(plan.specs.size());
+  shard.plan_index =
+      eval::ShardTrials(options.shard_index, options.shard_count, shard.num_planned_trials);
+  if (shard.plan_index.empty())
+    throw Error("evaluate: shard " + std::to_string(shard.index) + "/" +
+                std::to_string(shard.count) + " has no trials: the sweep plans only " +
+                std::to_string(shard.num_planned_trials));
+  std::vector<eval::TrialSpec> specs;
+  for (int64_t i : shard.plan_index) specs.push_back(plan.specs[i]);
+  const auto& shared_maps = plan.maps;
 
   // Every policy file loads (schema, sizes, experts) before any trial runs.
   const std::vector<std::string> policy_files = eval::SweepPolicyFiles(config);
@@ -57,8 +77,8 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
   std::vector<std::string> family_names;
   {
     std::set<std::string> families;
-    for (const auto& [path, map] : maps)
-      for (const terrain::Tile& tile : map.tiles) families.insert(tile.family);
+    for (const auto& [path, map] : shared_maps)
+      for (const terrain::Tile& tile : map->tiles) families.insert(tile.family);
     family_names.assign(families.begin(), families.end());
   }
 
@@ -75,9 +95,6 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
     }
     groups[it - group_keys.begin()].push_back(static_cast<int>(i));
   }
-  std::map<std::string, std::shared_ptr<const terrain::TerrainMap>> shared_maps;
-  for (auto& [path, map] : maps)
-    shared_maps[path] = std::make_shared<const terrain::TerrainMap>(std::move(map));
 
   std::vector<eval::TrialResult> results(specs.size());
   std::vector<std::string> expert_names;
@@ -104,7 +121,8 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
   const sim::RobotModel model = sim::LoadRobotModel(low.sim);
   h5::Writer w(options.out);
   eval::WriteEvaluation(w, config, config_yaml, specs, results, shared_maps, model,
-                        low.sim.dt_s * low.sim.decimation, family_names, expert_names);
+                        low.sim.dt_s * low.sim.decimation, family_names, expert_names,
+                        sharded ? &shard : nullptr);
   w.Commit();
 
   EvaluateSummary s;

@@ -6,9 +6,14 @@
 // thread count.
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "eval/sweep_config.h"
+#include "eval/trial_plan.h"
+#include "terrain/terrain_file.h"
 
 namespace mtac::stages {
 
@@ -16,6 +21,10 @@ struct EvaluateOptions {
   std::filesystem::path out;  // artifacts/eval/NAME.h5
   int num_threads = 2;
   bool quiet = false;  // no per-group progress lines
+  // Run only shard shard_index of shard_count (every shard_count-th trial of the plan) and write
+  // a shard file for merge-eval (eval/evaluation_file.h); 0 of 1 is the whole sweep.
+  int shard_index = 0;
+  int shard_count = 1;
 };
 
 struct EvaluateSummary {
@@ -28,5 +37,12 @@ struct EvaluateSummary {
 // scale) before any trial runs; errors name the file, policy or key.
 EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& config_yaml,
                             const EvaluateOptions& options);
+
+// The sweep's terrain files, read, and its trial plan (what RunEvaluate runs, in file order).
+struct SweepPlan {
+  std::map<std::string, std::shared_ptr<const terrain::TerrainMap>> maps;
+  std::vector<eval::TrialSpec> specs;
+};
+SweepPlan PlanSweep(const eval::SweepConfig& config);
 
 }  // namespace mtac::stages

@@ -3,6 +3,7 @@
 
 #include "eval/evaluation_file.h"
 #include "stages/evaluate_stage.h"
+#include "stages/merge_eval_stage.h"
 
 #include <catch2/catch.hpp>
 
@@ -209,6 +210,74 @@ TEST_CASE("in MuJoCo, evaluate runs the same trials and records the engine in it
   // The engine is part of the evaluation's identity: a Simbody file is not up to date for it.
   CHECK(mtac::eval::EvaluateHeader(sweep, mtac::config::ToYaml(sweep)).config_yaml !=
         a.GetStringAttribute("/", "config_yaml"));
+}
+
+TEST_CASE("evaluate in shards plus merge-eval equals one evaluate, and bad merges are refused",
+          "[stages][evaluate][shards]") {
+  Fixture f;
+  const auto sweep = f.Sweep();
+  const std::string yaml = mtac::config::ToYaml(sweep);
+  EvaluateOptions o;
+  o.quiet = true;
+  o.out = f.dir / "whole.h5";
+  RunEvaluate(sweep, yaml, o);
+  std::vector<fs::path> shards;
+  for (int i = 0; i < 3; ++i) {
+    o.shard_index = i;
+    o.shard_count = 3;
+    o.num_threads = 1 + i % 2;
+    o.out = f.dir / ("shard" + std::to_string(i) + ".h5");
+    const EvaluateSummary s = RunEvaluate(sweep, yaml, o);
+    CHECK(s.num_trials == (i == 0 ? 6 : 5));  // 16 trials dealt 6, 5, 5
+    shards.push_back(o.out);
+  }
+  MergeEvalOptions m;
+  m.shards = {shards[2], shards[0], shards[1]};  // any order
+  m.out = f.dir / "merged.h5";
+  CHECK(RunMergeEval(m) == 16);
+  const mtac::h5::Reader a(f.dir / "whole.h5"), b(m.out);
+  for (const char* name : {"/trials/policy", "/trials/trial", "/trials/course"})
+    CHECK(a.ReadArray<int32_t>(name).data == b.ReadArray<int32_t>(name).data);
+  for (const char* name : {"/trials/distance_m", "/trials/duration_s", "/trials/time_to_finish_s",
+                           "/trials/mean_abs_vx_error_mps", "/trials/mean_lin_vel_error_mps",
+                           "/trials/start_y_offset_m"}) {
+    const auto x = a.ReadArray<double>(name).data, y = b.ReadArray<double>(name).data;
+    REQUIRE(x.size() == y.size());
+    for (size_t k = 0; k < x.size(); ++k)
+      CHECK((x[k] == y[k] || (std::isnan(x[k]) && std::isnan(y[k]))));
+  }
+  for (const char* name : {"/trials/outcome", "/trials/course_name", "/trials/policy_file"})
+    CHECK(a.ReadStrings(name) == b.ReadStrings(name));
+  CHECK(a.ReadArray<int64_t>("/trials/rollout_offset").data ==
+        b.ReadArray<int64_t>("/trials/rollout_offset").data);
+  for (const char* name : {"/rollouts/t_s", "/rollouts/p_GB_G", "/rollouts/joint_pos_rad",
+                           "/rollouts/joint_target_rad", "/rollouts/command"})
+    CHECK(a.ReadArray<float>(name).data == b.ReadArray<float>(name).data);
+  CHECK(a.ReadArray<uint8_t>("/rollouts/foot_contact").data ==
+        b.ReadArray<uint8_t>("/rollouts/foot_contact").data);
+  CHECK(a.ReadArray<int32_t>("/rollouts/active_expert").data ==
+        b.ReadArray<int32_t>("/rollouts/active_expert").data);
+  // The same identity: a merged file is up to date where the single run's would be.
+  CHECK(a.GetStringAttribute("/", "fingerprint") == b.GetStringAttribute("/", "fingerprint"));
+  CHECK(b.GetStringAttribute("/", "schema") == "mtac.evaluation");
+
+  const auto fails_with = [&](std::vector<fs::path> in, const std::string& message) {
+    INFO(message);
+    m.shards = std::move(in);
+    m.out = f.dir / "bad.h5";
+    CHECK_THROWS_WITH(RunMergeEval(m), Catch::Contains(message));
+    CHECK_FALSE(fs::exists(m.out));
+  };
+  fails_with({shards[0], shards[1]}, "shard 0 of 3, but 2 shard files were given");
+  fails_with({shards[0], shards[1], shards[1]}, "shard index 1 is out of range or repeated");
+  fails_with({shards[0], shards[1], f.dir / "whole.h5"},
+             "schema is 'mtac.evaluation', expected 'mtac.evaluation_shard'");
+  auto other = sweep;
+  other.seed = 4;
+  o.shard_index = 2;
+  o.out = f.dir / "other2.h5";
+  RunEvaluate(other, mtac::config::ToYaml(other), o);
+  fails_with({shards[0], shards[1], o.out}, "a shard of another sweep than");
 }
 
 TEST_CASE("with look-ahead steering the logged command is the yaw rate the policy observed",
