@@ -36,6 +36,21 @@ find_package(ONNX REQUIRED CONFIG)
 # MuJoCo 2.2.2 (libmujoco-dev): the second engine of the sim-to-sim check (src/mjsim).
 find_package(mujoco REQUIRED CONFIG)
 find_package(Catch2 2 REQUIRED)
+# MPI for `mpirun -np N mtac evaluate` (docs/cluster.md): auto (use OpenMPI when found), on
+# (required), off. Without it mtac runs as one process.
+set(MTAC_MPI "auto" CACHE STRING "MPI support: auto, on or off")
+set(MTAC_HAVE_MPI OFF)
+if(NOT MTAC_MPI STREQUAL "off")
+  if(MTAC_MPI STREQUAL "on")
+    find_package(MPI REQUIRED COMPONENTS C)
+  else()
+    find_package(MPI COMPONENTS C)
+  endif()
+  if(MPI_C_FOUND)
+    set(MTAC_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "mtac: MPI support ${MTAC_HAVE_MPI} (MTAC_MPI=${MTAC_MPI})")
 # SHA-256 of input artifacts (core/sha256.h): GNU Nettle.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)

@@ -14,7 +14,9 @@
 # runtime that the tests run them with, onnxruntime-node, comes from the npm registry too
 # (tools/onnx_runtime/package-lock.json). MuJoCo 2.2.2 (libmujoco-dev) is the second engine of
 # the sim-to-sim check (`mtac evaluate --engine mujoco`, docs/simulation.md); its CMake target
-# names /usr/include/libqhull_r, which only libqhull-dev installs.
+# names /usr/include/libqhull_r, which only libqhull-dev installs. OpenMPI (libopenmpi-dev,
+# openmpi-bin) runs `mpirun -np N mtac evaluate` (docs/cluster.md); without it mtac builds and
+# runs as one process.
 set -euo pipefail
 
 packages=(
@@ -33,6 +35,7 @@ packages=(
   chromium
   libonnx-dev libprotobuf-dev
   libmujoco-dev libqhull-dev
+  libopenmpi-dev openmpi-bin
 )
 # Node.js and npm fetch three.js (scripts/install_web_deps.sh); a machine that has them from
 # elsewhere (NodeSource) keeps its own.

@@ -27,6 +27,12 @@ endforeach()
 
 if(TARGET cli_tests)
   add_dependencies(cli_tests mtac)
+  # mpirun for tests/cli/mpi_evaluate_test.cc (skipped without MPI).
+  if(MTAC_HAVE_MPI)
+    target_compile_definitions(cli_tests PRIVATE MTAC_HAVE_MPI=1 MTAC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  else()
+    target_compile_definitions(cli_tests PRIVATE MTAC_HAVE_MPI=0 MTAC_MPIEXEC="mpirun")
+  endif()
   target_link_libraries(cli_tests PRIVATE PNG::PNG)  # view_command_test reads screenshots
 endif()
 

@@ -6,6 +6,7 @@
 
 #include "cli/config_options.h"
 #include "core/error.h"
+#include "core/mpi_world.h"
 #include "core/output_lock.h"
 #include "core/up_to_date.h"
 #include "eval/evaluation_file.h"
@@ -14,16 +15,101 @@
 
 namespace mtac::cli {
 
-void AddEvaluateCommand(CLI::App& app) {
-  struct Options {
-    ConfigOptions config;
-    std::filesystem::path out;
-    int threads = 2;
-    bool quiet = false;
-    bool force = false;
-    std::string engine;
-    std::string shard;  // "i/N"
+namespace {
+
+struct Options {
+  ConfigOptions config;
+  std::filesystem::path out;
+  int threads = 2;
+  bool quiet = false;
+  bool force = false;
+  std::string engine;
+  std::string shard;  // "i/N"
+};
+
+// `mpirun -np N mtac evaluate ...`: rank r runs shard r of N into a file of its own beside --out,
+// rank 0 merges the shards into --out (the file one process writes) and the shard files go. An
+// error on any rank ends every rank with that rank's one-line error; nothing is left behind.
+void RunEvaluateUnderMpi(const Options& options) {
+  const int rank = mpi::Rank(), size = mpi::Size();
+  const auto agree = [](const std::string& error) {
+    const std::string first = mpi::AgreeOnError(error);
+    if (!first.empty()) throw Error(first);
   };
+  std::string error;
+  eval::SweepConfig config;
+  std::string yaml;
+  std::filesystem::path out;
+  int up_to_date = 0;
+  try {
+    ThrowUnless(options.shard.empty(), "--shard: not under mpirun (each rank is one shard)");
+    ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
+    ConfigOptions c = options.config;
+    if (!options.engine.empty()) c.sets.push_back("trial.engine=" + options.engine);
+    config = config::Load<eval::SweepConfig>(MakeLoadRequest(c, "evaluate"));
+    yaml = config::ToYaml(config);
+    out = options.out.empty() ? std::filesystem::path("artifacts/eval") / (config.name + ".h5")
+                              : options.out;
+    if (rank == 0)
+      up_to_date =
+          !options.force &&
+          CheckFreshness(out, eval::EvaluateHeader(config, yaml)).freshness == Freshness::kUpToDate;
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  agree(error);
+  if (mpi::Broadcast(up_to_date)) {
+    if (rank == 0) std::printf("evaluate: %s is up to date\n", out.c_str());
+    return;
+  }
+  const auto shard_file = [&](int r) {
+    return std::filesystem::path(out.string() + ".rank" + std::to_string(r) + "of" +
+                                 std::to_string(size) + ".h5");
+  };
+  std::unique_ptr<OutputLock> lock;
+  stages::EvaluateSummary summary;
+  try {
+    if (rank == 0) lock = std::make_unique<OutputLock>(out);
+    stages::EvaluateOptions run;
+    run.out = shard_file(rank);
+    run.num_threads = options.threads;
+    run.quiet = options.quiet;
+    run.shard_index = rank;
+    run.shard_count = size;
+    summary = stages::RunEvaluate(config, yaml, run);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  const auto remove_shard = [&] {
+    std::error_code ignored;
+    std::filesystem::remove(shard_file(rank), ignored);
+  };
+  try {
+    agree(error);
+  } catch (...) {
+    remove_shard();
+    throw;
+  }
+  int64_t trials = 0;
+  if (rank == 0) try {
+      stages::MergeEvalOptions merge;
+      for (int r = 0; r < size; ++r) merge.shards.push_back(shard_file(r));
+      merge.out = out;
+      trials = stages::RunMergeEval(merge);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  const std::string merged = mpi::AgreeOnError(error);  // every rank waits for the merge
+  remove_shard();
+  if (!merged.empty()) throw Error(merged);
+  if (rank == 0)
+    std::printf("evaluate: %s: %lld trials on %d ranks; wrote %s\n", config.name.c_str(),
+                static_cast<long long>(trials), size, out.c_str());
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "evaluate",
@@ -44,6 +130,10 @@ void AddEvaluateCommand(CLI::App& app) {
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->add_flag("--force", options->force, "Run even when --out is up to date");
   command->callback([options] {
+    if (mpi::Size() > 1) {
+      RunEvaluateUnderMpi(*options);
+      return;
+    }
     if (!options->engine.empty()) options->config.sets.push_back("trial.engine=" + options->engine);
     const auto config =
         config::Load<eval::SweepConfig>(MakeLoadRequest(options->config, "evaluate"));

@@ -19,6 +19,7 @@
 #include "cli/view_command.h"
 #include "core/error.h"
 #include "core/hdf5_file.h"
+#include "core/mpi_world.h"
 #include "core/version.h"
 
 namespace {
@@ -38,10 +39,35 @@ std::string OneLine(const std::string& message) {
   return line;
 }
 
+// MPI from the first line of main to its last (core/mpi_world.h).
+struct MpiSession {
+  MpiSession(int* argc, char*** argv) { mtac::mpi::Init(argc, argv); }
+  ~MpiSession() { mtac::mpi::Finalize(); }
+};
+
+// Under mpirun every rank has the same error (evaluate agrees on it, mpi::AgreeOnError): rank 0
+// alone prints it, so that it is one line.
+void PrintError(const std::string& message) {
+  if (mtac::mpi::Rank() == 0) std::fprintf(stderr, "mtac: error: %s\n", OneLine(message).c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const MpiSession mpi(&argc, &argv);
   mtac::h5::PrepareHdf5();
+  // Only evaluate divides its work among the ranks of an mpirun; any other command would run as
+  // N copies writing the same files.
+  if (mtac::mpi::Size() > 1) {
+    std::string command;
+    for (int i = 1; i < argc && command.empty(); ++i)
+      if (argv[i][0] != '-') command = argv[i];
+    if (command != "evaluate") {
+      PrintError("mpirun: only `mtac evaluate` runs under mpirun (got '" + command +
+                 "'); run it as one process (training under MPI: issue #20, docs/cluster.md)");
+      return 1;
+    }
+  }
   CLI::App app{
       "mtac: hierarchical multi-gait terrain-adaptive quadruped control, reproduced on CPU"};
   app.set_version_flag("--version", std::string("mtac ") + mtac::version_info::kMtacVersion + " (" +
@@ -73,11 +99,8 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : 2;
   } catch (const mtac::cli::ExitStatus& e) {
     return e.status;
-  } catch (const mtac::Error& e) {
-    std::fprintf(stderr, "mtac: error: %s\n", OneLine(e.what()).c_str());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mtac: error: %s\n", OneLine(e.what()).c_str());
+  } catch (const std::exception& e) {  // mtac::Error and any other
+    PrintError(e.what());
     return 1;
   }
   return 0;

@@ -15,6 +15,7 @@ add_library(mtac_core STATIC output_lock.cc
   sha256.cc
   phase_profile.cc
   thread_pool.cc
+  mpi_world.cc
   ${MTAC_GENERATED_DIR}/version_info.cc)
 add_dependencies(mtac_core mtac_version_info)
 set_source_files_properties(${MTAC_GENERATED_DIR}/version_info.cc PROPERTIES GENERATED TRUE)
@@ -23,5 +24,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(mtac_core PUBLIC yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES} Threads::Threads)
 target_include_directories(mtac_core PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mtac_core PRIVATE PkgConfig::NETTLE)
+# MPI (docs/cluster.md): only mpi_world.cc calls it; the rest of mtac sees mpi_world.h.
+if(MTAC_HAVE_MPI)
+  target_link_libraries(mtac_core PRIVATE MPI::MPI_C)
+  set_source_files_properties(mpi_world.cc PROPERTIES COMPILE_DEFINITIONS MTAC_HAVE_MPI)
+endif()
 mtac_warnings(mtac_core)
 mtac_ndebug(mtac_core)
