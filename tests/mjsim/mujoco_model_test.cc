@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "anymal_test_util.h"
 #include "heightfield_test_util.h"
 #include "mjsim/mjcf.h"
 #include "mjsim/mjcf_terrain.h"
@@ -18,11 +19,7 @@
 namespace mtac::mjsim {
 namespace {
 
-std::shared_ptr<const sim::RobotModel> Anymal() {
-  sim::SimConfig config;
-  config.urdf = std::string(MTAC_SOURCE_DIR) + "/configs/robots/anymal_c.urdf";
-  return std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
-}
+std::shared_ptr<const sim::RobotModel> Anymal() { return testing::AnymalModel(); }
 
 // mtac's own centre of mass at the default pose with the base at p (no Simbody).
 sim::Vec3 MtacCentreOfMass(const sim::RobotModel& robot, const sim::Vec3& p) {

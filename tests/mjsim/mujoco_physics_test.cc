@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "anymal_test_util.h"
 #include "heightfield_test_util.h"
 #include "mjsim/mujoco_physics.h"
 #include "sim/robot_batch.h"
@@ -15,11 +16,7 @@
 namespace mtac::mjsim {
 namespace {
 
-std::shared_ptr<const sim::RobotModel> Anymal() {
-  sim::SimConfig config;
-  config.urdf = std::string(MTAC_SOURCE_DIR) + "/configs/robots/anymal_c.urdf";
-  return std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
-}
+std::shared_ptr<const sim::RobotModel> Anymal() { return testing::AnymalModel(); }
 
 // A batch of `n` robots stepped by MuJoCo; `physics` keeps a pointer to the engine.
 struct MujocoBatch {
