@@ -20,6 +20,7 @@ struct MujocoPhysics::Slot {
   mjData* data = nullptr;
   double centre_x_m = 0.0, centre_y_m = 0.0;
   int num_moves = 0;
+  bool fresh = true;  // reset MuJoCo's data before the next step (new slot, or after a failure)
   ~Slot() {
     if (data) mj_deleteData(data);
     if (model) mj_deleteModel(model);
@@ -216,7 +217,8 @@ void MujocoPhysics::Step(int robot, sim::RobotData& d, int num_steps) {
     ThrowUnless(slot.model && slot.data,
                 "MuJoCo engine: out of memory for robot " + std::to_string(robot));
   }
-  if (d.num_steps == 0 || slot.num_moves == 0) {  // a new episode
+  if (d.num_steps == 0 || slot.fresh) {  // a new episode
+    slot.fresh = false;
     mj_resetData(slot.model, slot.data);
     for (int g = 0; g < slot.model->ngeom; ++g) slot.model->geom_friction[3 * g] = d.friction;
     MoveWindow(slot, d.q[4], d.q[5]);
@@ -234,7 +236,7 @@ void MujocoPhysics::Step(int robot, sim::RobotData& d, int num_steps) {
         std::fill(d.q.begin(), d.q.end(), std::numeric_limits<double>::quiet_NaN());
         d.time_s += (step + 1) * robot_->config.dt_s;
         d.num_steps += step + 1;
-        slot.num_moves = 0;  // start afresh when the robot is reset
+        slot.fresh = true;  // start afresh when the robot is reset
         return;
       }
   }

@@ -51,7 +51,8 @@ class MujocoPhysics : public sim::ExternalPhysics {
   void Step(int robot, sim::RobotData& data, int num_steps) override;
   std::string name() const override;
 
-  // How many times robot `robot`'s window has been sampled (1 after its first step).
+  // How many times robot `robot`'s window has been sampled (1 after its first step; each sampling
+  // allocates its raster once, about every 0.75 m of travel, never per step).
   int num_window_moves(int robot) const;
 
  private:
