@@ -27,6 +27,39 @@ struct Options {
   std::string shard;  // "i/N"
 };
 
+// The sweep config, --engine applied (it is --set trial.engine=NAME).
+eval::SweepConfig LoadSweep(const Options& options) {
+  ConfigOptions c = options.config;
+  if (!options.engine.empty()) c.sets.push_back("trial.engine=" + options.engine);
+  return config::Load<eval::SweepConfig>(MakeLoadRequest(c, "evaluate"));
+}
+
+// --out, or artifacts/eval/NAME.h5 (NAME.shardIofN.h5 for a shard of a sweep in N).
+std::filesystem::path OutputPath(const Options& options, const eval::SweepConfig& config,
+                                 int shard_index, int shard_count) {
+  if (!options.out.empty()) return options.out;
+  const std::string stem = config.name + (shard_count > 1 ? ".shard" + std::to_string(shard_index) +
+                                                                "of" + std::to_string(shard_count)
+                                                          : "");
+  return std::filesystem::path("artifacts/eval") / (stem + ".h5");
+}
+
+// "i/N" with 0 <= i < N.
+void ParseShard(const std::string& text, int& index, int& count) {
+  const std::string what = "--shard " + text + ": expected i/N with 0 <= i < N, e.g. 0/4";
+  const size_t slash = text.find('/');
+  ThrowUnless(slash != std::string::npos, what);
+  const auto number = [&](const std::string& part) {
+    ThrowUnless(!part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+                    part.size() < 7,
+                what);
+    return std::stoi(part);
+  };
+  index = number(text.substr(0, slash));
+  count = number(text.substr(slash + 1));
+  ThrowUnless(count >= 1 && index < count, what);
+}
+
 // `mpirun -np N mtac evaluate ...`: rank r runs shard r of N into a file of its own beside --out,
 // rank 0 merges the shards into --out (the file one process writes) and the shard files go. An
 // error on any rank ends every rank with that rank's one-line error; nothing is left behind.
@@ -44,12 +77,9 @@ void RunEvaluateUnderMpi(const Options& options) {
   try {
     ThrowUnless(options.shard.empty(), "--shard: not under mpirun (each rank is one shard)");
     ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
-    ConfigOptions c = options.config;
-    if (!options.engine.empty()) c.sets.push_back("trial.engine=" + options.engine);
-    config = config::Load<eval::SweepConfig>(MakeLoadRequest(c, "evaluate"));
+    config = LoadSweep(options);
     yaml = config::ToYaml(config);
-    out = options.out.empty() ? std::filesystem::path("artifacts/eval") / (config.name + ".h5")
-                              : options.out;
+    out = OutputPath(options, config, 0, 1);
     if (rank == 0)
       up_to_date =
           !options.force &&
@@ -134,36 +164,16 @@ void AddEvaluateCommand(CLI::App& app) {
       RunEvaluateUnderMpi(*options);
       return;
     }
-    if (!options->engine.empty()) options->config.sets.push_back("trial.engine=" + options->engine);
-    const auto config =
-        config::Load<eval::SweepConfig>(MakeLoadRequest(options->config, "evaluate"));
+    const auto config = LoadSweep(*options);
     const std::string yaml = config::ToYaml(config);
     if (options->config.print_config) {  // print and exit: nothing is run or written
       std::cout << yaml;
       return;
     }
     stages::EvaluateOptions run;
-    if (!options->shard.empty()) {
-      const size_t slash = options->shard.find('/');
-      const auto number = [&](const std::string& text) {
-        ThrowUnless(!text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
-                        text.size() < 7,
-                    "--shard " + options->shard + ": expected i/N with 0 <= i < N, e.g. 0/4");
-        return std::stoi(text);
-      };
-      ThrowUnless(slash != std::string::npos,
-                  "--shard " + options->shard + ": expected i/N with 0 <= i < N, e.g. 0/4");
-      run.shard_index = number(options->shard.substr(0, slash));
-      run.shard_count = number(options->shard.substr(slash + 1));
-      ThrowUnless(run.shard_count >= 1 && run.shard_index < run.shard_count,
-                  "--shard " + options->shard + ": expected i/N with 0 <= i < N, e.g. 0/4");
-    }
+    if (!options->shard.empty()) ParseShard(options->shard, run.shard_index, run.shard_count);
     const bool sharded = run.shard_count > 1;
-    const std::string stem = config.name + (sharded ? ".shard" + std::to_string(run.shard_index) +
-                                                          "of" + std::to_string(run.shard_count)
-                                                    : "");
-    run.out = options->out.empty() ? std::filesystem::path("artifacts/eval") / (stem + ".h5")
-                                   : options->out;
+    run.out = OutputPath(*options, config, run.shard_index, run.shard_count);
     const OutputLock lock(run.out);
     run.num_threads = options->threads;
     run.quiet = options->quiet;

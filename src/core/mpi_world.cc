@@ -12,16 +12,9 @@
 
 namespace mtac::mpi {
 namespace {
-bool g_active = false;  // MPI_Init was called
+bool g_active = false;       // MPI_Init was called
+int g_rank = 0, g_size = 1;  // of MPI_COMM_WORLD, read once by Init
 }  // namespace
-
-bool BuiltWithMpi() {
-#ifdef MTAC_HAVE_MPI
-  return true;
-#else
-  return false;
-#endif
-}
 
 void Init(int* argc, char*** argv) {
 #ifdef MTAC_HAVE_MPI
@@ -30,6 +23,8 @@ void Init(int* argc, char*** argv) {
   if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) {
     MPI_Init(argc, argv);
     g_active = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   }
 #else
   (void)argc;
@@ -41,36 +36,14 @@ void Finalize() {
 #ifdef MTAC_HAVE_MPI
   if (g_active) MPI_Finalize();
   g_active = false;
+  g_rank = 0;
+  g_size = 1;
 #endif
 }
 
-int Rank() {
-#ifdef MTAC_HAVE_MPI
-  if (g_active) {
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    return rank;
-  }
-#endif
-  return 0;
-}
+int Rank() { return g_rank; }
 
-int Size() {
-#ifdef MTAC_HAVE_MPI
-  if (g_active) {
-    int size = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    return size;
-  }
-#endif
-  return 1;
-}
-
-void Barrier() {
-#ifdef MTAC_HAVE_MPI
-  if (g_active) MPI_Barrier(MPI_COMM_WORLD);
-#endif
-}
+int Size() { return g_size; }
 
 std::string AgreeOnError(const std::string& error) {
 #ifdef MTAC_HAVE_MPI

@@ -6,6 +6,21 @@
 
 namespace mtac::eval {
 
+template <class F>
+void TrialRollout::ForEachColumn(int num_dofs, int num_feet, F&& f) {
+  f(&TrialRollout::t_s_, 1, "t_s");
+  f(&TrialRollout::p_GB_G_, 3, "p_GB_G");
+  f(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
+  f(&TrialRollout::v_GB_B_, 3, "v_GB_B");
+  f(&TrialRollout::w_GB_B_, 3, "w_GB_B");
+  f(&TrialRollout::command_, 3, "command");
+  f(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
+  f(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
+  f(&TrialRollout::foot_contact_, num_feet, "foot_contact");
+  f(&TrialRollout::active_expert_, 1, "active_expert");
+  f(&TrialRollout::terrain_family_, 1, "terrain_family");
+}
+
 void TrialRollout::Reserve(int64_t n) {
   t_s_.reserve(n);
   for (auto* v : {&p_GB_G_, &rpy_GB_rad_, &v_GB_B_, &w_GB_B_, &command_}) v->reserve(3 * n);
@@ -48,17 +63,7 @@ void TrialRollout::WriteAll(h5::Writer& w, const std::string& g,
     else
       w.WriteArray(g + "/" + name, all.data(), {total, static_cast<hsize_t>(width)});
   };
-  gather(&TrialRollout::t_s_, 1, "t_s");
-  gather(&TrialRollout::p_GB_G_, 3, "p_GB_G");
-  gather(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
-  gather(&TrialRollout::v_GB_B_, 3, "v_GB_B");
-  gather(&TrialRollout::w_GB_B_, 3, "w_GB_B");
-  gather(&TrialRollout::command_, 3, "command");
-  gather(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
-  gather(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
-  gather(&TrialRollout::foot_contact_, num_feet, "foot_contact");
-  gather(&TrialRollout::active_expert_, 1, "active_expert");
-  gather(&TrialRollout::terrain_family_, 1, "terrain_family");
+  ForEachColumn(num_dofs, num_feet, gather);
 }
 
 std::vector<std::unique_ptr<TrialRollout>> TrialRollout::ReadAll(
@@ -83,17 +88,7 @@ std::vector<std::unique_ptr<TrialRollout>> TrialRollout::ReadAll(
       for (size_t i = begin; i < end; ++i) dst.push_back(static_cast<T>(a.data[i]));
     }
   };
-  scatter(&TrialRollout::t_s_, 1, "t_s");
-  scatter(&TrialRollout::p_GB_G_, 3, "p_GB_G");
-  scatter(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
-  scatter(&TrialRollout::v_GB_B_, 3, "v_GB_B");
-  scatter(&TrialRollout::w_GB_B_, 3, "w_GB_B");
-  scatter(&TrialRollout::command_, 3, "command");
-  scatter(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
-  scatter(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
-  scatter(&TrialRollout::foot_contact_, num_feet, "foot_contact");
-  scatter(&TrialRollout::active_expert_, 1, "active_expert");
-  scatter(&TrialRollout::terrain_family_, 1, "terrain_family");
+  ForEachColumn(num_dofs, num_feet, scatter);
   return out;
 }
 

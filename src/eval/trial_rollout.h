@@ -47,6 +47,10 @@ class TrialRollout {
                                                             int num_dofs, int num_feet);
 
  private:
+  // Every column once, for WriteAll and ReadAll: f(member, values per sample, dataset name).
+  template <class F>
+  static void ForEachColumn(int num_dofs, int num_feet, F&& f);
+
   int num_dofs_, num_feet_;
   std::vector<float> t_s_, p_GB_G_, rpy_GB_rad_, v_GB_B_, w_GB_B_, command_, joint_pos_rad_,
       joint_target_rad_;

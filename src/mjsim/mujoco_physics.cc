@@ -107,8 +107,6 @@ MujocoPhysics::MujocoPhysics(std::shared_ptr<const sim::RobotModel> robot,
 
 MujocoPhysics::~MujocoPhysics() = default;
 
-std::string MujocoPhysics::name() const { return std::string("mujoco ") + mj_versionString(); }
-
 int MujocoPhysics::num_window_moves(int robot) const { return slots_[robot]->num_moves; }
 
 void MujocoPhysics::MoveWindow(Slot& slot, double x_m, double y_m) const {

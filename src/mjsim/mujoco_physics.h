@@ -49,7 +49,6 @@ class MujocoPhysics : public sim::ExternalPhysics {
   ~MujocoPhysics() override;
 
   void Step(int robot, sim::RobotData& data, int num_steps) override;
-  std::string name() const override;
 
   // How many times robot `robot`'s window has been sampled (1 after its first step; each sampling
   // allocates its raster once, about every 0.75 m of travel, never per step).

@@ -6,8 +6,6 @@
 // above the batch (observations, rewards, terminations, evaluation) is unchanged. Used for the
 // sim-to-sim check (mjsim::MujocoPhysics, docs/simulation.md, "MuJoCo"); never for training.
 
-#include <string>
-
 #include "sim/robot_data.h"
 
 namespace mtac::sim {
@@ -20,8 +18,6 @@ class ExternalPhysics {
   // A robot whose data has num_steps == 0 was just reset (its state may differ arbitrarily from
   // the engine's last one). A failed step leaves non-finite values in q.
   virtual void Step(int robot, RobotData& data, int num_steps) = 0;
-  // The engine's name, e.g. "mujoco 2.2.2", for logs and provenance.
-  virtual std::string name() const = 0;
 };
 
 }  // namespace mtac::sim

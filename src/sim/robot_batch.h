@@ -76,7 +76,6 @@ class RobotBatch {
   // (external_physics.h; the sim-to-sim check); null returns to Simbody. The contact-work counters
   // then stay at zero.
   void set_external_physics(std::unique_ptr<ExternalPhysics> physics);
-  const ExternalPhysics* external_physics() const { return external_.get(); }
 
   // Adds the physics section's thread time and its contact geometry to `profile` (thread_s,
   // core/phase_profile.h) from now on; null stops timing.

@@ -64,7 +64,10 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
                 std::to_string(shard.count) + " has no trials: the sweep plans only " +
                 std::to_string(shard.num_planned_trials));
   std::vector<eval::TrialSpec> specs;
-  for (int64_t i : shard.plan_index) specs.push_back(plan.specs[i]);
+  if (sharded)
+    for (int64_t i : shard.plan_index) specs.push_back(plan.specs[i]);
+  else
+    specs = std::move(plan.specs);
   const auto& shared_maps = plan.maps;
 
   // Every policy file loads (schema, sizes, experts) before any trial runs.

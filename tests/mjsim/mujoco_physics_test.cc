@@ -9,6 +9,7 @@
 
 #include "anymal_test_util.h"
 #include "heightfield_test_util.h"
+#include "mjsim/mjcf.h"
 #include "mjsim/mujoco_physics.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
@@ -76,7 +77,7 @@ TEST_CASE("standing in a MuJoCo batch: the feet carry the weight at mtac's stand
     CHECK(d.p_GF_G[f].z() == Approx(cp.radius_m).margin(0.003));
   }
   CHECK(mj.physics->num_window_moves(0) == 1);
-  CHECK(mj.physics->name().rfind("mujoco 2.", 0) == 0);
+  CHECK(MujocoIdentity().rfind("mujoco 2.", 0) == 0);
 }
 
 TEST_CASE("a MuJoCo batch maps mtac's base velocities both ways and moves its window along",
