@@ -27,7 +27,7 @@ endforeach()
 
 if(TARGET cli_tests)
   add_dependencies(cli_tests mtac)
-  # mpirun for tests/cli/mpi_evaluate_test.cc (skipped without MPI).
+  # mpirun for tests/cli/mpi_evaluate_test.cc and mpi_train_test.cc (skipped without MPI).
   if(MTAC_HAVE_MPI)
     target_compile_definitions(cli_tests PRIVATE MTAC_HAVE_MPI=1 MTAC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   else()

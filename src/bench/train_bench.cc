@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/contact_work_summary.h"
+#include "core/mpi_world.h"
 #include "core/phase_profile.h"
 #include "env/locomotion_env.h"
 #include "rl/on_policy_runner.h"
@@ -65,13 +66,27 @@ std::vector<Row> Rows(const PhaseProfile& p, double iteration_s) {
 }  // namespace
 
 int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptions& options) {
-  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
-  std::shared_ptr<const terrain::TerrainMap> terrain;
-  if (config.env.terrain.file != "plane")
-    terrain = std::make_shared<const terrain::TerrainMap>(
-        terrain::ReadTerrainFile(config.env.terrain.file));
-  env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.threads);
-  rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.threads);
+  const rl::DataParallel parallel{mpi::Rank(), mpi::Size()};
+  std::unique_ptr<env::LocomotionEnv> environment_owner;
+  std::unique_ptr<rl::OnPolicyRunner> runner_owner;
+  mpi::RunAgreed([&] {
+    auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
+    std::shared_ptr<const terrain::TerrainMap> terrain;
+    if (config.env.terrain.file != "plane")
+      terrain = std::make_shared<const terrain::TerrainMap>(
+          terrain::ReadTerrainFile(config.env.terrain.file));
+    ThrowUnless(config.ppo.num_work_shards >= parallel.size,
+                "ppo.num_work_shards must be at least the number of ranks");
+    env::RobotBlock block;
+    rl::Ppo::LocalEnvs(config.ppo.num_work_shards, config.env.num_envs, parallel, block.first,
+                       block.count);
+    environment_owner = std::make_unique<env::LocomotionEnv>(config.env, model, terrain,
+                                                             config.seed, options.threads, block);
+    runner_owner = std::make_unique<rl::OnPolicyRunner>(config.ppo, *environment_owner, config.seed,
+                                                        options.threads, parallel);
+  });
+  env::LocomotionEnv& environment = *environment_owner;
+  rl::OnPolicyRunner& runner = *runner_owner;
   for (int i = 0; i < options.warmup_iterations; ++i) {
     environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     runner.RunIteration();
@@ -81,6 +96,8 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
   runner.set_phase_profile(&profile);
   double iteration_s = 0.0;
   environment.ResetContactWork();
+  const double communication_s0 = mpi::CommunicationSeconds();
+  const double communication_bytes0 = mpi::CommunicationBytes();
   for (int i = 0; i < options.iterations; ++i) {
     environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     const rl::IterationStats stats = runner.RunIteration();
@@ -89,6 +106,12 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
   environment.set_phase_profile(nullptr);
   runner.set_phase_profile(nullptr);
   iteration_s /= options.iterations;
+  // Rank 0's share of communication per iteration (data-parallel training, docs/cluster.md).
+  const double communication_ms =
+      1e3 * (mpi::CommunicationSeconds() - communication_s0) / options.iterations;
+  const double received_mb =
+      1e-6 * (mpi::CommunicationBytes() - communication_bytes0) / options.iterations;
+  if (parallel.rank != 0) return 0;
   const double transitions = static_cast<double>(runner.ppo().storage().num_transitions());
   const std::vector<Row> rows = Rows(profile, iteration_s);
   const ContactWorkSummary contact = Summarize(environment.batch().contact_work());
@@ -105,8 +128,11 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
       slowest > 0.0 ? profile.thread(Phase::kPhysicsThreads) / (options.threads * slowest) : 0.0;
   const double gradient_efficiency = efficiency(Phase::kGradient, Phase::kGradientThreads);
   if (options.json) {
-    std::printf("{\"name\": \"%s\", \"num_envs\": %d, \"threads\": %d, \"iterations\": %d, ",
-                config.name.c_str(), config.env.num_envs, options.threads, options.iterations);
+    std::printf(
+        "{\"name\": \"%s\", \"num_envs\": %d, \"ranks\": %d, \"threads\": %d, "
+        "\"iterations\": %d, \"communication_ms\": %.3f, \"received_mb_per_iteration\": %.3f, ",
+        config.name.c_str(), config.env.num_envs, parallel.size, options.threads,
+        options.iterations, communication_ms, received_mb);
     std::printf("\"steps_per_s\": %.1f, \"phases_ms\": {", transitions / iteration_s);
     for (size_t i = 0; i < rows.size(); ++i)
       std::printf("%s\"%s\": %.3f", i ? ", " : "", rows[i].name.c_str(), rows[i].ms);
@@ -117,9 +143,10 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
     std::printf("\"contact_work\": %s}\n", ToJson(contact).c_str());
     return 0;
   }
-  std::printf("%s: %d robots x %d steps, %d threads, %d timed iterations after %d warm-up\n",
-              config.name.c_str(), config.env.num_envs, config.ppo.num_steps_per_env,
-              options.threads, options.iterations, options.warmup_iterations);
+  std::printf(
+      "%s: %d robots x %d steps, %d rank(s) x %d threads, %d timed iterations after %d warm-up\n",
+      config.name.c_str(), config.env.num_envs, config.ppo.num_steps_per_env, parallel.size,
+      options.threads, options.iterations, options.warmup_iterations);
   std::printf("%.0f policy steps/s\n\n| phase | ms / iteration | share |\n|---|---|---|\n",
               transitions / iteration_s);
   for (const Row& r : rows) {
@@ -138,6 +165,12 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
       "gradients %.2f. Physics load balance (mean / slowest worker thread time): %.2f.\n",
       physics_efficiency, gradient_efficiency, physics_balance);
   std::printf("Contact work per physics step: %s.\n", ToText(contact).c_str());
+  if (parallel.size > 1)
+    std::printf(
+        "Rank 0 of %d (its phases; the physics of its %d robots): communication %.1f ms per "
+        "iteration (%.1f %%, inside the phases above), %.2f MB received per iteration.\n",
+        parallel.size, environment.num_envs(), communication_ms,
+        100.0 * communication_ms / (1e3 * iteration_s), received_mb);
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "cli/evaluate_command.h"
 #include "cli/export_command.h"
@@ -45,8 +46,8 @@ struct MpiSession {
   ~MpiSession() { mtac::mpi::Finalize(); }
 };
 
-// Under mpirun every rank has the same error (evaluate agrees on it, mpi::AgreeOnError): rank 0
-// alone prints it, so that it is one line.
+// Under mpirun every rank has the same error (evaluate and train-expert agree on it,
+// mpi::AgreeOnError): rank 0 alone prints it, so that it is one line.
 void PrintError(const std::string& message) {
   if (mtac::mpi::Rank() == 0) std::fprintf(stderr, "mtac: error: %s\n", OneLine(message).c_str());
 }
@@ -56,15 +57,19 @@ void PrintError(const std::string& message) {
 int main(int argc, char** argv) {
   const MpiSession mpi(&argc, &argv);
   mtac::h5::PrepareHdf5();
-  // Only evaluate divides its work among the ranks of an mpirun; any other command would run as
-  // N copies writing the same files.
+  // Only evaluate, train-expert and bench train divide their work among the ranks of an mpirun;
+  // any other command would run as N copies writing the same files.
   if (mtac::mpi::Size() > 1) {
-    std::string command;
-    for (int i = 1; i < argc && command.empty(); ++i)
-      if (argv[i][0] != '-') command = argv[i];
-    if (command != "evaluate") {
-      PrintError("mpirun: only `mtac evaluate` runs under mpirun (got '" + command +
-                 "'); run it as one process (training under MPI: issue #20, docs/cluster.md)");
+    std::vector<std::string> words;  // the command and its subcommand
+    for (int i = 1; i < argc && words.size() < 2; ++i)
+      if (argv[i][0] != '-') words.push_back(argv[i]);
+    const std::string command = words.empty() ? "" : words[0];
+    const bool bench_train = command == "bench" && words.size() == 2 && words[1] == "train";
+    if (command != "evaluate" && command != "train-expert" && !bench_train) {
+      PrintError(
+          "mpirun: only `mtac evaluate`, `mtac train-expert` and `mtac bench train` run "
+          "under mpirun (got '" +
+          command + "'); run it as one process (docs/cluster.md)");
       return 1;
     }
   }

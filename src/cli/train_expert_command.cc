@@ -1,17 +1,118 @@
 #include "cli/train_expert_command.h"
 
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "core/mpi_world.h"
 #include "core/output_lock.h"
 #include "policy/policy_file.h"
 #include "policy/train_expert_continuation.h"
 #include "stages/train_expert_stage.h"
 
 namespace mtac::cli {
+namespace {
+
+// Whether to train: false when --out is up to date; sets run.resume when --out is a run this
+// config continues. Prints what it decided.
+bool DecideStart(const TrainingCommandOptions& options, const policy::TrainExpertConfig& config,
+                 const std::string& yaml, stages::TrainExpertOptions& run) {
+  run.resume = options.resume;
+  if (options.resume || options.force) return true;
+  const TrainingStart start = DecideTrainingStart(
+      "train-expert", run.out,
+      policy::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
+      config.train.max_iterations);
+  if (start == TrainingStart::kSkip) return false;
+  run.resume = start == TrainingStart::kResume;
+  if (start == TrainingStart::kFromScratch && std::filesystem::exists(run.out)) {
+    const std::string problem = policy::StoredRunProblem(run.out, config);
+    if (problem.empty()) {
+      std::printf(
+          "train-expert: %s is a run this config continues (only its budget or later schedule "
+          "changed); resuming it\n",
+          run.out.c_str());
+      run.resume = true;
+    } else {
+      std::printf("train-expert: %s is not continued (%s); training from scratch\n",
+                  run.out.c_str(), problem.c_str());
+    }
+  }
+  return true;
+}
+
+void PrintSummary(const policy::TrainExpertConfig& config, const stages::TrainExpertSummary& s,
+                  const std::filesystem::path& out, const std::string& where) {
+  std::printf(
+      "train-expert: %s %s at iteration %lld in %.1f s%s; reward/step %.4f, terrain level %.2f, "
+      "velocity error %.3f m/s; wrote %s\n",
+      config.name.c_str(), s.interrupted ? "interrupted" : "finished",
+      static_cast<long long>(s.iterations_done), s.wall_time_s, where.c_str(), s.final_mean_reward,
+      s.final_terrain_level, s.final_lin_vel_error_mps, out.c_str());
+}
+
+// `mpirun -np N mtac train-expert ...` (docs/cluster.md): rank 0 locks --out and decides whether
+// to skip, resume or start; every rank trains its block of the robots (rl/ppo.h), rank 0 writes.
+// A setup error on any rank ends every rank with that one line; a failure in the middle of the
+// run, which the other ranks cannot learn of, ends them all through MPI_Abort.
+void RunTrainExpertUnderMpi(const TrainingCommandOptions& options) {
+  const int rank = mpi::Rank(), size = mpi::Size();
+  policy::TrainExpertConfig config;
+  std::string yaml;
+  stages::TrainExpertOptions run;
+  std::unique_ptr<OutputLock> lock;
+  int train = 1;
+  mpi::RunAgreed([&] {
+    ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
+    config =
+        config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options.config, "train_expert"));
+    yaml = config::ToYaml(config);
+    run.out = TrainingOutput(options, config.name);
+    if (rank == 0) {
+      lock = std::make_unique<OutputLock>(run.out);
+      train = DecideStart(options, config, yaml, run);
+    }
+  });
+  // Every rank must train the same run: a rank launched with other arguments would silently train
+  // another batch. One process's whole command line is compared (threads aside, which change
+  // nothing).
+  const std::vector<uint64_t> run_ids = mpi::AllGather(std::vector<uint64_t>{
+      std::hash<std::string>{}(yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
+                               (options.force ? " force" : ""))});
+  for (int r = 1; r < size; ++r)
+    if (run_ids[r] != run_ids[0])
+      throw mpi::AgreedError("mpirun: rank " + std::to_string(r) +
+                             " was given another run than rank 0 (config, --set, --profile, "
+                             "--out or --resume differ): every rank must train the same run");
+  if (!mpi::Broadcast(train)) return;
+  run.resume = mpi::Broadcast(run.resume);
+  run.num_threads = options.threads;
+  run.quiet = options.quiet;
+  run.recipe = {options.config.profile, options.config.sets};
+  run.stop = InstallStopHandlers();
+  run.parallel = {rank, size};
+  stages::TrainExpertSummary s;
+  try {
+    s = stages::RunTrainExpert(config, yaml, run);
+  } catch (const mpi::AgreedError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mtac: error: %s (rank %d)\n", e.what(), rank);
+    std::fflush(stderr);
+    mpi::Abort(1);
+  }
+  if (rank != 0) {
+    if (s.interrupted) throw ExitStatus{130};
+    return;
+  }
+  PrintSummary(config, s, run.out, " on " + std::to_string(size) + " ranks");
+  ExitIfInterrupted("train-expert", s.interrupted);
+}
+
+}  // namespace
 
 void AddTrainExpertCommand(CLI::App& app) {
   auto options = std::make_shared<TrainingCommandOptions>();
@@ -23,6 +124,10 @@ void AddTrainExpertCommand(CLI::App& app) {
       "Continue training from --out (same config, but for train.* and schedules that "
       "change only iterations after the stored run's last)");
   command->callback([options] {
+    if (mpi::Size() > 1) {
+      RunTrainExpertUnderMpi(*options);
+      return;
+    }
     const auto config =
         config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options->config, "train_expert"));
     const std::string yaml = config::ToYaml(config);
@@ -33,39 +138,13 @@ void AddTrainExpertCommand(CLI::App& app) {
     stages::TrainExpertOptions run;
     run.out = TrainingOutput(*options, config.name);
     const OutputLock lock(run.out);
-    run.resume = options->resume;
-    if (!options->resume && !options->force) {
-      const TrainingStart start = DecideTrainingStart(
-          "train-expert", run.out,
-          policy::TrainExpertHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
-          config.train.max_iterations);
-      if (start == TrainingStart::kSkip) return;
-      run.resume = start == TrainingStart::kResume;
-      if (start == TrainingStart::kFromScratch && std::filesystem::exists(run.out)) {
-        const std::string problem = policy::StoredRunProblem(run.out, config);
-        if (problem.empty()) {
-          std::printf(
-              "train-expert: %s is a run this config continues (only its budget or later "
-              "schedule changed); resuming it\n",
-              run.out.c_str());
-          run.resume = true;
-        } else {
-          std::printf("train-expert: %s is not continued (%s); training from scratch\n",
-                      run.out.c_str(), problem.c_str());
-        }
-      }
-    }
+    if (!DecideStart(*options, config, yaml, run)) return;
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     run.recipe = {options->config.profile, options->config.sets};
     run.stop = InstallStopHandlers();
     const auto s = stages::RunTrainExpert(config, yaml, run);
-    std::printf(
-        "train-expert: %s %s at iteration %lld in %.1f s; reward/step %.4f, terrain level %.2f, "
-        "velocity error %.3f m/s; wrote %s\n",
-        config.name.c_str(), s.interrupted ? "interrupted" : "finished",
-        static_cast<long long>(s.iterations_done), s.wall_time_s, s.final_mean_reward,
-        s.final_terrain_level, s.final_lin_vel_error_mps, run.out.c_str());
+    PrintSummary(config, s, run.out, "");
     ExitIfInterrupted("train-expert", s.interrupted);
   });
 }

@@ -113,6 +113,12 @@ class Reader {
   std::vector<std::string> ReadStrings(const std::string& name) const;
   std::string ReadString(const std::string& name) const;
 
+  // The datasets under `group`, at any depth, as full paths in name order.
+  std::vector<std::string> ListDatasets(const std::string& group) const;
+  // A numeric dataset's element type as the T of ReadArray that holds it exactly: "float",
+  // "double", "int8", "uint8", "int32", "int64" or "uint64"; "" for any other dataset.
+  std::string ElementType(const std::string& name) const;
+
   bool HasAttribute(const std::string& object, const std::string& name) const;
   std::string GetStringAttribute(const std::string& object, const std::string& name) const;
   double GetDoubleAttribute(const std::string& object, const std::string& name) const;

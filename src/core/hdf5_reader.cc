@@ -90,6 +90,42 @@ Handle Reader::OpenDataset(const std::string& name) const {
   return dset;
 }
 
+std::vector<std::string> Reader::ListDatasets(const std::string& group) const {
+  if (!Has(group)) Fail("missing group " + group);
+  struct Visit {
+    std::string prefix;
+    std::vector<std::string> names;
+  } visit{group == "/" ? "/" : group + "/", {}};
+  const auto callback = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    auto* v = static_cast<Visit*>(data);
+    if (info->type == H5O_TYPE_DATASET) v->names.push_back(v->prefix + name);
+    return 0;
+  };
+  if (H5Ovisit_by_name2(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, callback, &visit,
+                        H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    Fail("cannot list the datasets of " + group + " (" + LastFailureHint() + ")");
+  return visit.names;
+}
+
+std::string Reader::ElementType(const std::string& name) const {
+  const Handle dset = OpenDataset(name);
+  const Handle type(H5Dget_type(dset.get()));
+  const size_t size = H5Tget_size(type.get());
+  switch (H5Tget_class(type.get())) {
+    case H5T_FLOAT:
+      return size == 4 ? "float" : size == 8 ? "double" : "";
+    case H5T_INTEGER: {
+      const bool is_signed = H5Tget_sign(type.get()) == H5T_SGN_2;
+      if (size == 1) return is_signed ? "int8" : "uint8";
+      if (size == 4 && is_signed) return "int32";
+      if (size == 8) return is_signed ? "int64" : "uint64";
+      return "";
+    }
+    default:
+      return "";
+  }
+}
+
 template <class T>
 Array<T> Reader::ReadArray(const std::string& name) const {
   const Handle dset = OpenDataset(name);

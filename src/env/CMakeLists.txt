@@ -8,6 +8,7 @@ target_include_directories(mtac_env_api INTERFACE ${CMAKE_SOURCE_DIR}/src)
 add_library(mtac_env STATIC
   commands.cc
   env_state_io.cc
+  env_statistics.cc
   feet_air_time.cc
   locomotion_env.cc
   locomotion_env_observation.cc

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/hdf5_concatenate.h"
 #include "core/rng_io.h"
 #include "env/locomotion_env.h"
 
@@ -19,14 +20,23 @@ void PutRows(h5::Writer& w, const std::string& name, int num, int width, F get) 
   w.WriteArray(name, data.data(), {static_cast<hsize_t>(num), static_cast<hsize_t>(width)});
 }
 
+// The robots a load fills: rows [first, first + count) of a saved state of `total` robots (a
+// block of a data-parallel run reads its rows from the state of the whole batch).
+struct Block {
+  int first = 0;
+  int count = 0;
+  int total = 0;
+};
+
 template <class F>
-void GetRows(const h5::Reader& r, const std::string& name, int num, int width, F set) {
+void GetRows(const h5::Reader& r, const std::string& name, const Block& b, int width, F set) {
   const h5::Array<double> a = r.ReadArray<double>(name);
-  if (a.dims.size() != 2 || a.dims[0] != static_cast<hsize_t>(num) ||
+  if (a.dims.size() != 2 || a.dims[0] != static_cast<hsize_t>(b.total) ||
       a.dims[1] != static_cast<hsize_t>(width))
-    throw Error(r.path().string() + ": " + name + ": expected shape [" + std::to_string(num) +
+    throw Error(r.path().string() + ": " + name + ": expected shape [" + std::to_string(b.total) +
                 ", " + std::to_string(width) + "] for this environment");
-  for (int i = 0; i < num; ++i) set(i, a.data.data() + static_cast<size_t>(i) * width);
+  for (int i = 0; i < b.count; ++i)
+    set(i, a.data.data() + static_cast<size_t>(b.first + i) * width);
 }
 
 // Matrices of varying size per robot: a (num x 2) shape table and their values concatenated.
@@ -46,18 +56,28 @@ void PutMatrices(h5::Writer& w, const std::string& name, int num, F get) {
 }
 
 template <class F>
-void GetMatrices(const h5::Reader& r, const std::string& name, int num, F get) {
+void GetMatrices(const h5::Reader& r, const std::string& name, const Block& b, F get) {
   const auto shapes = r.ReadArray<int64_t>(name + "_shape").data;
   const auto values = r.ReadArray<double>(name + "_values").data;
-  if (shapes.size() != static_cast<size_t>(num) * 2)
-    throw Error(r.path().string() + ": " + name + "_shape: expected " + std::to_string(num) +
+  if (shapes.size() != static_cast<size_t>(b.total) * 2)
+    throw Error(r.path().string() + ": " + name + "_shape: expected " + std::to_string(b.total) +
                 " robots");
   size_t at = 0;
-  for (int i = 0; i < num; ++i) {
-    auto& m = get(i);
+  for (int i = 0; i < b.first + b.count; ++i) {
     const int64_t rows = shapes[2 * i], cols = shapes[2 * i + 1];
-    if (rows < 0 || cols < 0 || rows > m.MaxRowsAtCompileTime || cols > m.MaxColsAtCompileTime ||
-        at + rows * cols > values.size())
+    const auto bad = [&](int64_t max_rows, int64_t max_cols) {
+      return rows < 0 || cols < 0 || rows > max_rows || cols > max_cols ||
+             at + rows * cols > values.size();
+    };
+    if (i < b.first) {  // a robot of another block: skipped
+      if (bad(INT64_MAX, INT64_MAX))
+        throw Error(r.path().string() + ": " + name + "_values: inconsistent with " + name +
+                    "_shape");
+      at += static_cast<size_t>(rows * cols);
+      continue;
+    }
+    auto& m = get(i - b.first);
+    if (bad(m.MaxRowsAtCompileTime, m.MaxColsAtCompileTime))
       throw Error(r.path().string() + ": " + name + "_values: inconsistent with " + name +
                   "_shape");
     m.resize(rows, cols);
@@ -75,11 +95,12 @@ void PutColumn(h5::Writer& w, const std::string& name, int num, F get) {
 }
 
 template <class T, class F>
-void GetColumn(const h5::Reader& r, const std::string& name, int num, F set) {
+void GetColumn(const h5::Reader& r, const std::string& name, const Block& b, F set) {
   const std::vector<T> data = r.ReadArray<T>(name).data;
-  if (data.size() != static_cast<size_t>(num))
-    throw Error(r.path().string() + ": " + name + ": expected " + std::to_string(num) + " robots");
-  for (int i = 0; i < num; ++i) set(i, data[static_cast<size_t>(i)]);
+  if (data.size() != static_cast<size_t>(b.total))
+    throw Error(r.path().string() + ": " + name + ": expected " + std::to_string(b.total) +
+                " robots");
+  for (int i = 0; i < b.count; ++i) set(i, data[static_cast<size_t>(b.first + i)]);
 }
 
 template <class T>
@@ -94,7 +115,7 @@ void Copy(const double* from, std::vector<T>& to) {
 }  // namespace
 
 void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
-  const int n = config_.num_envs;
+  const int n = num_robots_;
   const int nd = num_dofs_;
   const int nf = model_->num_feet();
   const int nb = model_->num_bodies();
@@ -191,7 +212,7 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
 }
 
 void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
-  const int n = config_.num_envs;
+  const Block n{first_robot_, num_robots_, config_.num_envs};
   const int nd = num_dofs_;
   const int nf = model_->num_feet();
   const int nb = model_->num_bodies();
@@ -200,7 +221,7 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   const bool named =
       r.HasAttribute(g, "layout_version") && r.GetIntAttribute(g, "layout_version") >= 2;
   const auto observations = r.ReadArray<float>(g + "/observations");
-  if (observations.size() != observations_.size())
+  if (observations.size() != static_cast<size_t>(n.total) * observation_size_)
     throw Error(r.path().string() + ": " + g +
                 "/observations: size does not match this environment");
   // Simulator first: the added mass selects the Simbody instance and resets the contact cache.
@@ -266,7 +287,8 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   });
   // Environment.
   global_step_ = r.ReadScalar<int64_t>(g + "/global_step");
-  std::copy(observations.data.begin(), observations.data.end(), observations_.begin());
+  std::copy_n(observations.data.begin() + static_cast<ptrdiff_t>(n.first) * observation_size_,
+              observations_.size(), observations_.begin());
   if (named)
     LoadNamedRobotState(r, g);
   else
@@ -301,11 +323,20 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
   ClearLevelStatistics();
 }
 
+void LocomotionEnv::MergeBlockStates(const std::vector<const h5::Reader*>& blocks,
+                                     const std::string& group, h5::Writer& out) {
+  // Every dataset is a per-robot array but global_step, the same scalar in every block.
+  h5::ConcatenateDatasets(blocks, group, out);
+  out.SetAttribute(group, "layout_version", static_cast<int64_t>(kEnvStateLayoutVersion));
+}
+
 void LocomotionEnv::LoadNamedRobotState(const h5::Reader& r, const std::string& g) {
-  const int n = config_.num_envs;
+  const Block n{first_robot_, num_robots_, config_.num_envs};
+  std::vector<Rng> all(static_cast<size_t>(n.total));
   std::vector<Rng*> rngs;
-  for (Robot& rb : robots_) rngs.push_back(&rb.rng);
+  for (Rng& rng : all) rngs.push_back(&rng);
   ReadRngs(r, g + "/rng", rngs);
+  for (int i = 0; i < n.count; ++i) robots_[i].rng = all[static_cast<size_t>(n.first + i)];
   const std::string rb = g + "/robot/";
   GetColumn<int64_t>(r, rb + "level", n,
                      [&](int i, int64_t v) { robots_[i].level = static_cast<int>(v); });
@@ -333,14 +364,16 @@ void LocomotionEnv::LoadNamedRobotState(const h5::Reader& r, const std::string& 
 }
 
 void LocomotionEnv::LoadPackedRobotState(const h5::Reader& r, const std::string& g) {
-  const int n = config_.num_envs;
+  const Block n{first_robot_, num_robots_, config_.num_envs};
   const auto rng_state = r.ReadArray<uint64_t>(g + "/rng_state");
-  if (rng_state.size() != static_cast<size_t>(n) * 4)
-    throw Error(r.path().string() + ": " + g + "/rng_state: expected " + std::to_string(n) +
+  if (rng_state.size() != static_cast<size_t>(n.total) * 4)
+    throw Error(r.path().string() + ": " + g + "/rng_state: expected " + std::to_string(n.total) +
                 " robots");
-  for (int i = 0; i < n; ++i)
-    robots_[i].rng.set_state({rng_state.data[4 * i], rng_state.data[4 * i + 1],
-                              rng_state.data[4 * i + 2], rng_state.data[4 * i + 3]});
+  for (int i = 0; i < n.count; ++i) {
+    const size_t k = static_cast<size_t>(n.first + i) * 4;
+    robots_[i].rng.set_state(
+        {rng_state.data[k], rng_state.data[k + 1], rng_state.data[k + 2], rng_state.data[k + 3]});
+  }
   GetRows(r, g + "/robot_scalars", n, 15, [&](int i, const double* v) {
     Robot& rb = robots_[i];
     rb.rng.set_cached_normal(v[0] != 0.0, v[1]);

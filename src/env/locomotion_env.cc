@@ -15,6 +15,16 @@ namespace {
 
 constexpr double kMaxPlausibleSpeed = 1000.0;
 
+// The robots of `block` (all for count -1); throws for a block outside the batch.
+int BlockCount(const EnvConfig& config, const RobotBlock& block) {
+  const int count = block.count < 0 ? config.num_envs - block.first : block.count;
+  ThrowUnless(block.first >= 0 && count > 0 && block.first + count <= config.num_envs,
+              "environment: robot block [" + std::to_string(block.first) + ", " +
+                  std::to_string(block.first + count) + ") is not inside the " +
+                  std::to_string(config.num_envs) + " robots of env.num_envs");
+  return count;
+}
+
 bool NameMatches(const std::string& name, const std::vector<std::string>& patterns) {
   for (const auto& p : patterns)
     if (name.find(p) != std::string::npos) return true;
@@ -25,13 +35,16 @@ bool NameMatches(const std::string& name, const std::vector<std::string>& patter
 
 LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim::RobotModel> model,
                              std::shared_ptr<const terrain::TerrainMap> terrain, uint64_t seed,
-                             int num_threads)
+                             int num_threads, RobotBlock block)
     : config_(config),
       model_(std::move(model)),
       terrain_(std::move(terrain)),
       plane_{2, 2, 1.0e4, -5.0e3, -5.0e3, std::vector<float>(4, 0.0f)},
-      batch_(model_, terrain_ ? &terrain_->heightfield : &plane_, config.num_envs, num_threads),
+      batch_(model_, terrain_ ? &terrain_->heightfield : &plane_, BlockCount(config, block),
+             num_threads),
       seed_(seed),
+      first_robot_(block.first),
+      num_robots_(BlockCount(config, block)),
       num_dofs_(model_->num_dofs()),
       observation_size_(ProprioceptiveSize(model_->num_dofs()) +
                         config.observations.num_height_points()),
@@ -55,10 +68,10 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
   for (double& b : buckets)
     b = bucket_rng.Uniform(config_.domain_rand.friction_range[0],
                            config_.domain_rand.friction_range[1]);
-  robots_.resize(config_.num_envs);
-  for (int i = 0; i < config_.num_envs; ++i) {
+  robots_.resize(num_robots_);
+  for (int i = 0; i < num_robots_; ++i) {
     Robot& r = robots_[i];
-    r.rng = MakeRng(seed_, "env", static_cast<uint64_t>(i));
+    r.rng = MakeRng(seed_, "env", static_cast<uint64_t>(first_robot_ + i));
     r.action.assign(num_dofs_, 0.0f);
     r.last_action.assign(num_dofs_, 0.0f);
     for (auto* joint_values : {&r.joint_pos_rel, &r.joint_vel, &r.last_joint_vel, &r.torque_Nm})
@@ -72,7 +85,7 @@ LocomotionEnv::LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim:
       batch_.SetAddedBaseMass(i, r.rng.Uniform(config_.domain_rand.added_mass_range_kg[0],
                                                config_.domain_rand.added_mass_range_kg[1]));
   }
-  observations_.assign(static_cast<size_t>(config_.num_envs) * observation_size_, 0.0f);
+  observations_.assign(static_cast<size_t>(num_robots_) * observation_size_, 0.0f);
   height_scratch_.assign(config_.observations.num_height_points(), 0.0);
   ClearLevelStatistics();
   Reset();
@@ -85,14 +98,15 @@ Eigen::Vector3d LocomotionEnv::TileOrigin(int level, int column) const {
 
 void LocomotionEnv::Reset() {
   const int num_envs = config_.num_envs;
-  for (int i = 0; i < num_envs; ++i) {
+  for (int i = 0; i < num_robots_; ++i) {
     Robot& r = robots_[i];
     if (terrain_) {
       const int num_rows = terrain_->num_rows;
       const int num_cols = terrain_->num_cols;
       // legged_gym: column = floor(i / (num_envs / num_cols)); level uniform in {0..max_init}.
-      r.column =
-          std::min(num_cols - 1, static_cast<int>(i / (static_cast<double>(num_envs) / num_cols)));
+      const int robot = first_robot_ + i;  // in the whole batch
+      r.column = std::min(num_cols - 1,
+                          static_cast<int>(robot / (static_cast<double>(num_envs) / num_cols)));
       const int top = config_.terrain.curriculum
                           ? std::min(config_.terrain.max_init_terrain_level, num_rows - 1)
                           : num_rows - 1;
@@ -198,7 +212,7 @@ void LocomotionEnv::RestartEpisode(int i) {
 }
 
 void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) {
-  const int num_envs = config_.num_envs;
+  const int num_envs = num_robots_;
   PhaseLaps laps(profile_);
   double action_d[64];
   for (int i = 0; i < num_envs; ++i) {
@@ -287,7 +301,7 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     for (double swing : r.air_time.last_swing_times_s()) {
       if (swing > 0.0) {
         ++stats_.num_first_contacts;
-        stats_.sum_swing_time_s += swing;
+        r.sums.sum_swing_time_s += swing;
       }
     }
     const bool time_out = r.episode_step > max_episode_steps_;
@@ -310,18 +324,18 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
     const double reward = CombineRewards(config_.rewards, terms, dt_s_, weighted);
     out.rewards[i] = std::isfinite(reward) ? static_cast<float>(reward) : 0.0f;
     for (int t = 0; t < kNumRewardTerms; ++t) r.episode_terms[t] += weighted[t];
-    stats_.sum_reward += out.rewards[i];
+    r.sums.sum_reward += out.rewards[i];
     // Statistics.
     ++stats_.num_steps;
-    stats_.sum_lin_vel_error_mps +=
+    r.sums.sum_lin_vel_error_mps +=
         std::hypot(r.command.lin_vel_x_mps - v_GB_B.x(), r.command.lin_vel_y_mps - v_GB_B.y());
-    stats_.sum_yaw_rate_error_rad_per_s += std::abs(r.command.ang_vel_yaw_rad_per_s - w_GB_B.z());
+    r.sums.sum_yaw_rate_error_rad_per_s += std::abs(r.command.ang_vel_yaw_rad_per_s - w_GB_B.z());
     double target_error = 0.0;
     for (int k = 0; k < num_dofs_; ++k)
       target_error +=
           std::abs(d.joint_target_rad[model_->dof_joint[k]] - sim::JointPos(*model_, d, k));
-    stats_.sum_joint_target_error_rad += target_error / num_dofs_;
-    stats_.sum_terrain_level += r.level;
+    r.sums.sum_joint_target_error_rad += target_error / num_dofs_;
+    r.sums.sum_terrain_level += r.level;
     ++stats_.level_counts[r.level];
     // Episode end and reset.
     const bool done = terminated || time_out;
@@ -333,10 +347,10 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
       stats_.num_terminations += terminated;
       double total = 0.0;
       for (int t = 0; t < kNumRewardTerms; ++t) {
-        stats_.episode_reward_terms[t] += r.episode_terms[t] / config_.episode_length_s;
+        r.sums.episode_reward_terms[t] += r.episode_terms[t] / config_.episode_length_s;
         total += r.episode_terms[t];
       }
-      stats_.episode_reward_total += total;
+      r.sums.episode_reward_total += total;
       ResetRobot(i, /*first=*/false, terminated);
     }
     if (push)
@@ -356,10 +370,26 @@ void LocomotionEnv::Step(std::span<const float> actions, const StepOutput& out) 
 }
 
 EnvStatistics LocomotionEnv::TakeStatistics() {
-  EnvStatistics s = stats_;
+  const StatisticsParts parts = TakeStatisticsParts();
+  return CombineStatistics(parts.counts, parts.robot_sums, num_terrain_levels());
+}
+
+StatisticsParts LocomotionEnv::TakeStatisticsParts() {
+  StatisticsParts parts;
+  const EnvStatistics& s = stats_;
+  parts.counts = {s.num_steps, s.num_episodes, s.num_terminations, s.num_sim_failures,
+                  s.num_first_contacts};
+  for (const auto* v : {&s.level_counts, &s.level_episodes, &s.level_falls, &s.level_promotions,
+                        &s.level_demotions})
+    parts.counts.insert(parts.counts.end(), v->begin(), v->end());
+  parts.robot_sums.resize(static_cast<size_t>(num_robots_) * RobotSums::kWidth);
+  for (int i = 0; i < num_robots_; ++i) {
+    robots_[i].sums.Pack(parts.robot_sums.data() + static_cast<size_t>(i) * RobotSums::kWidth);
+    robots_[i].sums = RobotSums{};
+  }
   stats_ = EnvStatistics{};
   ClearLevelStatistics();
-  return s;
+  return parts;
 }
 
 void LocomotionEnv::ClearLevelStatistics() {

@@ -18,6 +18,7 @@
 #include "core/hdf5_file.h"
 #include "core/rng.h"
 #include "env/env_config.h"
+#include "env/env_statistics.h"
 #include "env/feet_air_time.h"
 #include "env/rewards.h"
 #include "env/vec_env.h"
@@ -27,35 +28,25 @@
 
 namespace mtac::env {
 
-// Sums over the steps and episodes since the last TakeStatistics().
-struct EnvStatistics {
-  long num_steps = 0;                  // robot steps
-  long num_episodes = 0;               // episodes ended (terminated or timed out)
-  long num_terminations = 0;           // episodes ended by a termination (falls)
-  double sum_reward = 0.0;             // step rewards
-  long num_sim_failures = 0;           // robots whose simulated state became non-finite (reset)
-  double sum_lin_vel_error_mps = 0.0;  // |cmd_xy - v_xy| per robot step
-  double sum_yaw_rate_error_rad_per_s = 0.0;
-  double sum_joint_target_error_rad = 0.0;  // mean over joints of |q* - q| per robot step
-  double sum_terrain_level = 0.0;           // per robot step
-  std::vector<long> level_counts;           // robot steps spent at each terrain level
-  // Curriculum episodes ended at each terrain level (the level the episode was played on), and of
-  // those: ended by a fall (termination or simulator failure), promoted, demoted.
-  std::vector<long> level_episodes, level_falls, level_promotions, level_demotions;
-  long num_first_contacts = 0;    // foot touch-downs
-  double sum_swing_time_s = 0.0;  // air time of those swings
-  // Per-term reward sums of ended episodes, each divided by episode_length_s (as legged_gym logs).
-  std::array<double, kNumRewardTerms> episode_reward_terms{};
-  double episode_reward_total = 0.0;
+// Robots [first, first + count) of the config's num_envs: data-parallel training gives each rank
+// one block (docs/cluster.md). Every robot keeps its index in the whole batch: its random stream,
+// its terrain column and its row in a saved state are those of the unsplit run. count -1: all.
+struct RobotBlock {
+  int first = 0;
+  int count = -1;
 };
 
 class LocomotionEnv final : public VecEnv {
  public:
   // `terrain` may be null for config.terrain.file == "plane". Throws mtac::Error for bad sizes.
   LocomotionEnv(const EnvConfig& config, std::shared_ptr<const sim::RobotModel> model,
-                std::shared_ptr<const terrain::TerrainMap> terrain, uint64_t seed, int num_threads);
+                std::shared_ptr<const terrain::TerrainMap> terrain, uint64_t seed, int num_threads,
+                RobotBlock block = {});
 
-  int num_envs() const override { return config_.num_envs; }
+  // The robots of this block; indices i below are within the block.
+  int num_envs() const override { return num_robots_; }
+  int first_env() const override { return first_robot_; }
+  int total_envs() const override { return config_.num_envs; }
   int observation_size() const override { return observation_size_; }
   int action_size() const override { return num_dofs_; }
   void Reset() override;
@@ -84,13 +75,22 @@ class LocomotionEnv final : public VecEnv {
   }
 
   EnvStatistics TakeStatistics();
+  // The same as numbers (env_statistics.h), for statistics gathered from several blocks; a
+  // CombineStatistics of every block's parts in robot order equals TakeStatistics() of one
+  // environment of all the robots.
+  StatisticsParts TakeStatisticsParts();
   // The complete state of every robot and of the simulator (env_state_io.cc), so that training
   // resumed from a checkpoint continues exactly as the uninterrupted run. LoadState expects an
-  // environment built with the same config, model and terrain. Layout kEnvStateLayoutVersion
-  // (docs/checkpoint_schema.md): one named dataset per quantity; LoadState also reads layout 1,
-  // which packed the per-robot scalars into unnamed matrix columns.
+  // environment built with the same config, model and terrain; a block saves its own robots'
+  // rows and loads its rows from the state of the whole batch (MergeBlockStates). Layout
+  // kEnvStateLayoutVersion (docs/checkpoint_schema.md): one named dataset per quantity; LoadState
+  // also reads layout 1, which packed the per-robot scalars into unnamed matrix columns.
   void SaveState(h5::Writer& writer, const std::string& group) const;
   void LoadState(const h5::Reader& reader, const std::string& group);
+  // The state of the whole batch from the states its blocks saved under `group` (one reader per
+  // block, in robot order), as one environment of all the robots saves it.
+  static void MergeBlockStates(const std::vector<const h5::Reader*>& blocks,
+                               const std::string& group, h5::Writer& out);
   const EnvConfig& config() const { return config_; }
   // Replaces the reward settings from the next step on (a reward curriculum: scales that change
   // with the iteration, the clip at zero ending; policy/train_expert_config.h RewardsAt).
@@ -146,6 +146,7 @@ class LocomotionEnv final : public VecEnv {
     std::vector<uint8_t> foot_contact;                                        // (num_feet)
     FeetAirTime air_time;
     std::array<double, kNumRewardTerms> episode_terms{};
+    RobotSums sums;  // statistics since the last TakeStatistics()
   };
 
   // `fell`: the episode that ends here ended by a termination (counted per level).
@@ -162,6 +163,8 @@ class LocomotionEnv final : public VecEnv {
   terrain::Heightfield plane_;  // used when there is no terrain file
   sim::RobotBatch batch_;
   uint64_t seed_;
+  int first_robot_;
+  int num_robots_;
   int num_dofs_;
   int observation_size_;
   double dt_s_;
@@ -171,9 +174,9 @@ class LocomotionEnv final : public VecEnv {
   long global_step_ = 0;
   std::vector<int> termination_bodies_, penalized_bodies_;
   std::vector<Robot> robots_;
-  std::vector<float> observations_;     // (num_envs x observation_size)
+  std::vector<float> observations_;     // (num_robots_ x observation_size)
   std::vector<double> height_scratch_;  // (num height points)
-  EnvStatistics stats_;
+  EnvStatistics stats_;                 // the counts; the sums are the robots'
   PhaseProfile* profile_ = nullptr;
 };
 

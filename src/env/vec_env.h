@@ -23,6 +23,11 @@ class VecEnv {
   virtual ~VecEnv() = default;
 
   virtual int num_envs() const = 0;
+  // Data-parallel training (docs/cluster.md): these num_envs() environments are the block
+  // [first_env(), first_env() + num_envs()) of a batch of total_envs(), the rest stepped by other
+  // processes. One process holds the whole batch.
+  virtual int first_env() const { return 0; }
+  virtual int total_envs() const { return num_envs(); }
   virtual int observation_size() const = 0;
   virtual int action_size() const = 0;
 

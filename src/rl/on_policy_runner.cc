@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/error.h"
 #include "core/phase_profile.h"
 
 namespace mtac::rl {
@@ -13,39 +14,54 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 OnPolicyRunner::OnPolicyRunner(const PpoConfig& config, env::VecEnv& env, uint64_t seed,
-                               int num_threads)
+                               int num_threads, DataParallel parallel)
     : env_(env),
-      ppo_(config, env.num_envs(), env.observation_size(), env.action_size(), seed, num_threads),
-      episode_stats_(env.num_envs()),
-      time_outs_(env.num_envs(), 0) {
+      ppo_(config, env.total_envs(), env.observation_size(), env.action_size(), seed, num_threads,
+           parallel),
+      episode_stats_(env.total_envs()) {
+  ThrowUnless(env.first_env() == ppo_.first_local_env() && env.num_envs() == ppo_.num_local_envs(),
+              "training: the environment holds robots [" + std::to_string(env.first_env()) + ", " +
+                  std::to_string(env.first_env() + env.num_envs()) + ") but rank " +
+                  std::to_string(parallel.rank) + " of " + std::to_string(parallel.size) +
+                  " collects [" + std::to_string(ppo_.first_local_env()) + ", " +
+                  std::to_string(ppo_.first_local_env() + ppo_.num_local_envs()) + ")");
   env_.Reset();
 }
 
 void OnPolicyRunner::Collect() {
   RolloutStorage& storage = ppo_.storage();
   const int num_envs = storage.num_envs();
+  // This rank's environments: rows [first, first + count) of every step.
+  const int first = ppo_.first_local_env(), count = ppo_.num_local_envs();
   const int obs_size = storage.observation_size();
-  const size_t obs_count = static_cast<size_t>(num_envs) * obs_size;
-  const size_t act_count = static_cast<size_t>(num_envs) * storage.action_size();
+  const size_t obs_count = static_cast<size_t>(count) * obs_size;
+  const size_t act_count = static_cast<size_t>(count) * storage.action_size();
   PhaseLaps laps(profile_);
-  env_.GetObservations({storage.observation(0), obs_count});
+  env_.GetObservations({storage.observation(first), obs_count});
   for (int t = 0; t < storage.num_steps(); ++t) {
-    const int64_t row0 = static_cast<int64_t>(t) * num_envs;
+    const int64_t row0 = static_cast<int64_t>(t) * num_envs + first;
     laps.Lap(Phase::kCollectionOther);
     ppo_.Act(t);
     laps.Lap(Phase::kPolicyInference);
     float* next_obs = t + 1 < storage.num_steps() ? storage.observation(row0 + num_envs)
-                                                  : storage.last_observations.data();
+                                                  : storage.last_observations.data() +
+                                                        static_cast<size_t>(first) * obs_size;
+    const size_t n = static_cast<size_t>(count);
     env::StepOutput out{{next_obs, obs_count},
-                        {storage.rewards.data() + row0, static_cast<size_t>(num_envs)},
-                        {storage.dones.data() + row0, static_cast<size_t>(num_envs)},
-                        {time_outs_.data(), time_outs_.size()}};
+                        {storage.rewards.data() + row0, n},
+                        {storage.dones.data() + row0, n},
+                        {storage.time_outs.data() + row0, n}};
     env_.Step({storage.action(row0), act_count}, out);
     laps = PhaseLaps(profile_);  // the environment timed its own step
-    episode_stats_.Record(storage.rewards.data() + row0, storage.dones.data() + row0);
-    ppo_.ProcessTimeOuts(t, time_outs_.data());
   }
+  ppo_.ExchangeRollout();
   laps.Lap(Phase::kCollectionOther);
+  // Episode statistics read the rewards before the time-out bootstrap adds to them.
+  for (int t = 0; t < storage.num_steps(); ++t) {
+    const int64_t row0 = static_cast<int64_t>(t) * num_envs;
+    episode_stats_.Record(storage.rewards.data() + row0, storage.dones.data() + row0);
+    ppo_.ProcessTimeOuts(t, storage.time_outs.data() + row0);
+  }
 }
 
 IterationStats OnPolicyRunner::RunIteration() {

@@ -30,8 +30,10 @@ struct IterationStats {
 
 class OnPolicyRunner {
  public:
-  // Builds and initialises the learner for env's sizes and resets the environment.
-  OnPolicyRunner(const PpoConfig& config, env::VecEnv& env, uint64_t seed, int num_threads);
+  // Builds and initialises the learner for env's sizes and resets the environment. Data-parallel
+  // (rl/ppo.h): `env` is this rank's block of the batch, the environments of its shards.
+  OnPolicyRunner(const PpoConfig& config, env::VecEnv& env, uint64_t seed, int num_threads,
+                 DataParallel parallel = {});
 
   IterationStats RunIteration();
 
@@ -46,13 +48,12 @@ class OnPolicyRunner {
   void set_phase_profile(PhaseProfile* profile);
 
  private:
-  // Fills the rollout storage from the environment.
+  // Fills the rollout storage from the environment (this rank's rows, then the exchange).
   void Collect();
 
   env::VecEnv& env_;
   Ppo ppo_;
-  EpisodeStats episode_stats_;
-  std::vector<uint8_t> time_outs_;  // (num_envs) of the current step
+  EpisodeStats episode_stats_;  // of the whole batch
   int64_t iteration_ = 0;
   PhaseProfile* profile_ = nullptr;
 };

@@ -1,9 +1,11 @@
 #include "rl/ppo.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 
 #include "core/error.h"
+#include "core/mpi_world.h"
 #include "core/phase_profile.h"
 #include "rl/bf16_gemm.h"
 #include "rl/gae.h"
@@ -28,8 +30,9 @@ int ShardRows(const PpoConfig& config, int num_envs) {
 }  // namespace
 
 Ppo::Ppo(const PpoConfig& config, int num_envs, int observation_size, int action_size,
-         uint64_t seed, int num_threads)
+         uint64_t seed, int num_threads, DataParallel parallel)
     : config_(config),
+      parallel_(parallel),
       model_(MakeActorCriticShape(config, observation_size, action_size)),
       optimizer_(model_.flat_size()),
       storage_(config.num_steps_per_env, num_envs, observation_size, action_size),
@@ -57,6 +60,21 @@ Ppo::Ppo(const PpoConfig& config, int num_envs, int observation_size, int action
     shards_.push_back(
         std::make_unique<PpoShard>(model_, rows, MakeRng(seed, "action_noise", s), bf16));
   permutation_.resize(static_cast<size_t>(minibatch) * config.num_mini_batches);
+  ThrowUnless(parallel.size >= 1 && parallel.rank >= 0 && parallel.rank < parallel.size,
+              "PPO: bad data-parallel rank");
+  ThrowUnless(config.num_work_shards >= parallel.size,
+              "ppo.num_work_shards = " + std::to_string(config.num_work_shards) +
+                  " is smaller than the " + std::to_string(parallel.size) +
+                  " ranks of this mpirun: each rank computes at least one shard");
+  const int S = config.num_work_shards;
+  first_local_shard_ = S * parallel.rank / parallel.size;
+  end_local_shard_ = S * (parallel.rank + 1) / parallel.size;
+  for (int r = 0; r < parallel.size; ++r)
+    shards_per_rank_.push_back(S * (r + 1) / parallel.size - S * r / parallel.size);
+  LocalEnvs(S, num_envs, parallel, first_local_env_, num_local_envs_);
+  ThrowUnless(num_local_envs_ > 0,
+              "PPO: a rank without environments (env.num_envs = " + std::to_string(num_envs) +
+                  " for " + std::to_string(parallel.size) + " ranks)");
 }
 
 void Ppo::ShardRange(int shard, int64_t total, int64_t& first, int64_t& count) const {
@@ -65,14 +83,100 @@ void Ppo::ShardRange(int shard, int64_t total, int64_t& first, int64_t& count) c
   count = total * (shard + 1) / n - first;
 }
 
+void Ppo::LocalEnvs(int num_work_shards, int num_envs, const DataParallel& parallel, int& first,
+                    int& count) {
+  // The environments of shards [S r / N, S (r + 1) / N), shard s holding [E s / S, E (s + 1) / S).
+  const int64_t S = num_work_shards, E = num_envs;
+  const int64_t first_shard = S * parallel.rank / parallel.size;
+  const int64_t end_shard = S * (parallel.rank + 1) / parallel.size;
+  first = static_cast<int>(E * first_shard / S);
+  count = static_cast<int>(E * end_shard / S - first);
+}
+
 void Ppo::Act(int step) {
   std::copy(model_.action_std(), model_.action_std() + model_.action_size(),
             storage_.action_std.begin());
-  pool_.ParallelFor(num_shards(), [&](int s) {
+  pool_.ParallelFor(end_local_shard_ - first_local_shard_, [&](int k) {
+    const int s = first_local_shard_ + k;
     int64_t first, count;
     ShardRange(s, storage_.num_envs(), first, count);
     shards_[s]->Act(model_, storage_, step, static_cast<int>(first), static_cast<int>(count));
   });
+}
+
+namespace {
+
+// Floats per transition in ExchangeRollout's records.
+int RecordWidth(const RolloutStorage& s) { return s.observation_size() + 2 * s.action_size() + 5; }
+
+}  // namespace
+
+void Ppo::ExchangeRollout() {
+  if (parallel_.size == 1) return;
+  RolloutStorage& s = storage_;
+  const int T = s.num_steps(), E = s.num_envs();
+  const int obs = s.observation_size(), act = s.action_size();
+  const int64_t per_env = static_cast<int64_t>(T) * RecordWidth(s) + obs;
+  // Rank r's part: its environments, each T records and then its last observation.
+  std::vector<int64_t> counts;
+  for (int r = 0; r < parallel_.size; ++r) {
+    int first, count;
+    LocalEnvs(config_.num_work_shards, E, {r, parallel_.size}, first, count);
+    counts.push_back(count * per_env);
+  }
+  exchange_.resize(static_cast<size_t>(E) * per_env);
+  const auto pack = [&](int env, bool in) {  // in: storage -> buffer
+    float* at = exchange_.data() + static_cast<size_t>(env) * per_env;
+    const auto move = [&](float* storage_value, int n) {
+      if (in)
+        std::copy_n(storage_value, n, at);
+      else
+        std::copy_n(at, n, storage_value);
+      at += n;
+    };
+    const auto move_flag = [&](uint8_t& flag) {
+      if (in)
+        *at = flag;
+      else
+        flag = static_cast<uint8_t>(*at);
+      ++at;
+    };
+    for (int t = 0; t < T; ++t) {
+      const int64_t row = static_cast<int64_t>(t) * E + env;
+      move(s.observation(row), obs);
+      move(s.action(row), act);
+      move(s.action_mean(row), act);
+      move(&s.rewards[row], 1);
+      move(&s.values[row], 1);
+      move(&s.log_probs[row], 1);
+      move_flag(s.dones[row]);
+      move_flag(s.time_outs[row]);
+    }
+    move(s.last_observations.data() + static_cast<size_t>(env) * obs, obs);
+  };
+  for (int i = 0; i < num_local_envs_; ++i) pack(first_local_env_ + i, true);
+  mpi::AllGatherInPlace(exchange_.data(), counts);
+  for (int env = 0; env < E; ++env)
+    if (env < first_local_env_ || env >= first_local_env_ + num_local_envs_) pack(env, false);
+}
+
+void Ppo::ExchangeActionNoiseStreams() {
+  if (parallel_.size == 1) return;
+  std::vector<uint64_t> mine;
+  for (int s = first_local_shard_; s < end_local_shard_; ++s) {
+    const Rng& rng = shards_[s]->action_noise_rng();
+    const Rng::State state = rng.state();
+    mine.insert(mine.end(), state.begin(), state.end());
+    mine.push_back(rng.has_cached_normal());
+    mine.push_back(std::bit_cast<uint64_t>(rng.cached_normal()));
+  }
+  const std::vector<uint64_t> all = mpi::AllGather(mine);
+  for (int s = 0; s < num_shards(); ++s) {
+    const uint64_t* v = all.data() + static_cast<size_t>(s) * 6;
+    Rng& rng = shards_[s]->action_noise_rng();
+    rng.set_state({v[0], v[1], v[2], v[3]});
+    rng.set_cached_normal(v[4] != 0, std::bit_cast<double>(v[5]));
+  }
 }
 
 void Ppo::ProcessTimeOuts(int step, const uint8_t* time_outs) {
@@ -103,13 +207,29 @@ void Ppo::ComputeReturns() {
 
 LossSums Ppo::ReduceShardResults() {
   LossSums sums;
-  std::fill(gradient_.begin(), gradient_.end(), 0.0f);
-  for (const auto& shard : shards_) {
-    const float* g = shard->gradient();
-    Eigen::Map<Eigen::VectorXf>(gradient_.data(), gradient_.size()) +=
-        Eigen::Map<const Eigen::VectorXf>(g, gradient_.size());
-    sums.Add(shard->loss_sums());
+  if (parallel_.size == 1) {
+    std::fill(gradient_.begin(), gradient_.end(), 0.0f);
+    for (const auto& shard : shards_) {
+      const float* g = shard->gradient();
+      Eigen::Map<Eigen::VectorXf>(gradient_.data(), gradient_.size()) +=
+          Eigen::Map<const Eigen::VectorXf>(g, gradient_.size());
+      sums.Add(shard->loss_sums());
+    }
+    return sums;
   }
+  // The same additions across ranks: gradients elementwise in shard order, loss sums in shard
+  // order after an exchange.
+  std::vector<const float*> local;
+  std::vector<double> mine;
+  for (int s = first_local_shard_; s < end_local_shard_; ++s) {
+    local.push_back(shards_[s]->gradient());
+    const LossSums& l = shards_[s]->loss_sums();
+    mine.insert(mine.end(), {l.surrogate, l.value, l.kl});
+  }
+  mpi::OrderedSum(local, shards_per_rank_, static_cast<int64_t>(gradient_.size()),
+                  gradient_.data());
+  const std::vector<double> all = mpi::AllGather(mine);
+  for (size_t at = 0; at < all.size(); at += 3) sums.Add({all[at], all[at + 1], all[at + 2]});
   return sums;
 }
 
@@ -119,15 +239,16 @@ void Ppo::set_phase_profile(PhaseProfile* profile) {
 }
 
 MinibatchLoss Ppo::ComputeMinibatchGradient(const int64_t* indices, int minibatch_size) {
-  pool_.ParallelFor(num_shards(), [&](int s) {
+  pool_.ParallelFor(end_local_shard_ - first_local_shard_, [&](int k) {
+    const int s = first_local_shard_ + k;
     int64_t first, count;
     ShardRange(s, minibatch_size, first, count);
     shards_[s]->AccumulateMinibatchGradient(model_, storage_, config_, indices + first,
                                             static_cast<int>(count), minibatch_size);
   });
   if (profile_) {
-    for (auto& shard : shards_) {
-      ShardTimes& t = shard->times();
+    for (int s = first_local_shard_; s < end_local_shard_; ++s) {
+      ShardTimes& t = shards_[s]->times();
       profile_->thread(Phase::kGradientThreads) += t.total_s;
       profile_->thread(Phase::kForward) += t.forward_s;
       profile_->thread(Phase::kLoss) += t.loss_s;

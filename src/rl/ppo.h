@@ -4,6 +4,12 @@
 // sees observations, actions and rewards in its storage, so it is driven directly in tests and
 // benchmarks. Batched work is split into config.num_work_shards fixed parts run on a thread
 // pool; results are bit-identical for any thread count.
+//
+// Data-parallel (docs/cluster.md): under `mpirun -np N` each rank owns a contiguous range of the
+// shards, and with them their environments. A rank acts for its own environments, the rollout is
+// then exchanged (every rank holds all of it), each rank computes its shards' part of every
+// minibatch gradient, and the shard gradients are summed in shard order (mpi::OrderedSum). Every
+// rank so takes the same steps, and N ranks give the bits of one process with the same shards.
 
 #include <cstdint>
 #include <functional>
@@ -47,16 +53,38 @@ struct MinibatchLoss {
   }
 };
 
+// This process's place in a data-parallel run: rank `rank` of `size` (one process: 0 of 1).
+struct DataParallel {
+  int rank = 0;
+  int size = 1;
+};
+
 class Ppo {
  public:
   // Streams: MakeRng(seed, "actor_init"), "critic_init", "minibatch_permutation", and
   // ("action_noise", shard) for each shard.
   Ppo(const PpoConfig& config, int num_envs, int observation_size, int action_size, uint64_t seed,
-      int num_threads);
+      int num_threads, DataParallel parallel = {});
+
+  // The environments rank parallel.rank collects when num_envs are split over the ranks by
+  // their shards: [first, first + count).
+  static void LocalEnvs(int num_work_shards, int num_envs, const DataParallel& parallel, int& first,
+                        int& count);
+  // The environments whose collection this rank does: [first_local_env(), + num_local_envs()).
+  int first_local_env() const { return first_local_env_; }
+  int num_local_envs() const { return num_local_envs_; }
+  const DataParallel& parallel() const { return parallel_; }
 
   // Collection, step `step`: reads storage observations of that step, writes actions (the
-  // ones to apply), means, log-probabilities and values.
+  // ones to apply), means, log-probabilities and values (this rank's environments).
   void Act(int step);
+  // After collection: every rank's rows of the rollout (observations, actions, means, rewards,
+  // dones, time-outs, values, log-probabilities, last observations) on every rank. Nothing to do
+  // for one process.
+  void ExchangeRollout();
+  // Before a checkpoint: the action-noise streams of every shard, advanced by their owners, on
+  // every rank.
+  void ExchangeActionNoiseStreams();
   // Time-out bootstrapping for step `step`: r += gamma V(s_t) where time_outs is 1.
   void ProcessTimeOuts(int step, const uint8_t* time_outs);
   // V(s_T) of storage.last_observations, GAE returns and normalised advantages.
@@ -109,6 +137,11 @@ class Ppo {
   LossSums ReduceShardResults();
 
   PpoConfig config_;
+  DataParallel parallel_;
+  int first_local_shard_ = 0, end_local_shard_ = 0;  // the shards this rank computes
+  int first_local_env_ = 0, num_local_envs_ = 0;
+  std::vector<float> exchange_;       // ExchangeRollout's buffer
+  std::vector<int> shards_per_rank_;  // for mpi::OrderedSum
   ActorCritic model_;
   Adam optimizer_;
   RolloutStorage storage_;

@@ -13,6 +13,7 @@ RolloutStorage::RolloutStorage(int num_steps, int num_envs, int observation_size
   action_means.assign(n * action_size, 0.0f);
   rewards.assign(n, 0.0f);
   dones.assign(n, 0);
+  time_outs.assign(n, 0);
   values.assign(n, 0.0f);
   log_probs.assign(n, 0.0f);
   returns.assign(n, 0.0f);

@@ -35,9 +35,11 @@ class RolloutStorage {
   // (num_steps * num_envs x action_size): a_t sampled, and the policy mean at collection.
   AlignedFloats actions;
   AlignedFloats action_means;
-  // (num_steps * num_envs): r_t (time-out bootstrapped), done flags, V(s_t), log pi(a_t | s_t).
+  // (num_steps * num_envs): r_t (time-out bootstrapped), done flags, time-out flags (done by the
+  // time limit alone), V(s_t), log pi(a_t | s_t).
   std::vector<float> rewards;
   std::vector<uint8_t> dones;
+  std::vector<uint8_t> time_outs;
   std::vector<float> values;
   std::vector<float> log_probs;
   // (num_steps * num_envs): GAE returns R_t and advantages A_t (normalised after ComputeReturns).

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/mpi_world.h"
 
 namespace mtac::rl {
 
@@ -48,6 +49,8 @@ double TrainingSession::wall_time_s() const {
 
 TrainingOutcome TrainingSession::Run(const TrainingSteps& steps) {
   const auto save = [&](bool complete) {
+    if (steps.prepare_save) steps.prepare_save();
+    if (!options_.write_files) return;
     h5::Writer writer(options_.out);
     steps.save(writer, complete);
     log_.Write(writer, "/log");
@@ -69,8 +72,8 @@ TrainingOutcome TrainingSession::Run(const TrainingSteps& steps) {
                     "if it has one");
     log_.Append(row);
     const bool last = done >= options_.max_iterations;
-    const bool stop = options_.stop && options_.stop->load();
-    if (!options_.quiet) {
+    const bool stop = mpi::AnyTrue(options_.stop && options_.stop->load());
+    if (!options_.quiet && options_.write_files) {
       const double session =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
       const double per_iteration = session / static_cast<double>(done - first);

@@ -29,6 +29,9 @@ struct TrainingSessionOptions {
   int64_t save_interval = 50;
   const std::atomic<bool>* stop = nullptr;  // set to stop cleanly after the current iteration
   bool quiet = false;                       // no progress lines
+  // Data-parallel training (docs/cluster.md): rank 0 writes the files, the other ranks none; a
+  // stop requested on any rank stops every rank after the same iteration.
+  bool write_files = true;
 };
 
 // What the trainer does, as the session calls it.
@@ -43,6 +46,9 @@ struct TrainingSteps {
   // Writes the checkpoint's content but the log (provenance with `complete`, attributes, learner
   // and environment state); the session adds /log, commits and writes the CSV.
   std::function<void(h5::Writer& writer, bool complete)> save;
+  // Called on every rank before each checkpoint, where `save` runs on rank 0 only: what the
+  // checkpoint needs from the other ranks is gathered here. Optional.
+  std::function<void()> prepare_save;
   // The networks being trained: checked after every iteration, and a parameter that became NaN
   // or infinite stops the run with an Error before anything is saved (the last checkpoint stays).
   const ActorCritic* model = nullptr;

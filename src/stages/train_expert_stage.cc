@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/hdf5_file.h"
+#include "core/mpi_world.h"
 #include "core/provenance.h"
 #include "env/locomotion_env.h"
 #include "env/reward_schedule.h"
@@ -17,6 +18,7 @@
 #include "rl/training_session.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
+#include "stages/env_state_gather.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
@@ -35,36 +37,55 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                                   const std::string& config_yaml,
                                   const TrainExpertOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  // Everything that can fail on bad input is loaded before training starts.
-  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
-  std::shared_ptr<const terrain::TerrainMap> terrain;
-  if (config.env.terrain.file != "plane")
-    terrain = std::make_shared<const terrain::TerrainMap>(
-        terrain::ReadTerrainFile(config.env.terrain.file));
-  std::unique_ptr<h5::Reader> resume_from;
-  if (options.resume) {
-    resume_from = std::make_unique<h5::Reader>(
-        h5::Reader::OpenArtifact(options.out, policy::kPolicySchema, policy::kPolicySchemaVersion));
-    CheckResumable(*resume_from, config);
-  }
-
-  env::LocomotionEnv environment(config.env, model, terrain, config.seed, options.num_threads);
-  rl::OnPolicyRunner runner(config.ppo, environment, config.seed, options.num_threads);
-  rl::TrainingSession session(policy::ExpertLogColumns(environment.num_terrain_levels()),
-                              {options.out, config.train.max_iterations, config.train.save_interval,
-                               options.stop, options.quiet},
-                              start);
-  if (resume_from) {
-    rl::ReadLearnerState(*resume_from, runner);
-    environment.LoadState(*resume_from, "/env_state");
-    // The per-level curriculum counts were added on 2026-12-17: a run from before resumes with
-    // them unknown (NaN) for its earlier iterations.
-    session.Resume(*resume_from, runner.iteration(), [](const std::string& column) {
-      return column.starts_with("level_episodes_") || column.starts_with("level_falls_") ||
-             column.starts_with("level_promotions_") || column.starts_with("level_demotions_");
-    });
-    resume_from.reset();
-  }
+  const rl::DataParallel& parallel = options.parallel;
+  std::shared_ptr<const sim::RobotModel> model;
+  std::unique_ptr<env::LocomotionEnv> environment_owner;
+  std::unique_ptr<rl::OnPolicyRunner> runner_owner;
+  std::unique_ptr<rl::TrainingSession> session_owner;
+  // Everything that can fail on bad input is loaded before training starts, on every rank.
+  mpi::RunAgreed([&] {
+    model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config.sim));
+    std::shared_ptr<const terrain::TerrainMap> terrain;
+    if (config.env.terrain.file != "plane")
+      terrain = std::make_shared<const terrain::TerrainMap>(
+          terrain::ReadTerrainFile(config.env.terrain.file));
+    std::unique_ptr<h5::Reader> resume_from;
+    if (options.resume) {
+      resume_from = std::make_unique<h5::Reader>(h5::Reader::OpenArtifact(
+          options.out, policy::kPolicySchema, policy::kPolicySchemaVersion));
+      CheckResumable(*resume_from, config);
+    }
+    env::RobotBlock block;
+    ThrowUnless(config.ppo.num_work_shards >= parallel.size,
+                "ppo.num_work_shards = " + std::to_string(config.ppo.num_work_shards) +
+                    " is smaller than the " + std::to_string(parallel.size) +
+                    " ranks of this mpirun: each rank computes at least one shard");
+    rl::Ppo::LocalEnvs(config.ppo.num_work_shards, config.env.num_envs, parallel, block.first,
+                       block.count);
+    environment_owner = std::make_unique<env::LocomotionEnv>(
+        config.env, model, terrain, config.seed, options.num_threads, block);
+    runner_owner = std::make_unique<rl::OnPolicyRunner>(config.ppo, *environment_owner, config.seed,
+                                                        options.num_threads, parallel);
+    session_owner = std::make_unique<rl::TrainingSession>(
+        policy::ExpertLogColumns(environment_owner->num_terrain_levels()),
+        rl::TrainingSessionOptions{options.out, config.train.max_iterations,
+                                   config.train.save_interval, options.stop,
+                                   options.quiet || parallel.rank != 0, parallel.rank == 0},
+        start);
+    if (resume_from) {
+      rl::ReadLearnerState(*resume_from, *runner_owner);
+      environment_owner->LoadState(*resume_from, "/env_state");
+      // The per-level curriculum counts were added on 2026-12-17: a run from before resumes with
+      // them unknown (NaN) for its earlier iterations.
+      session_owner->Resume(*resume_from, runner_owner->iteration(), [](const std::string& c) {
+        return c.starts_with("level_episodes_") || c.starts_with("level_falls_") ||
+               c.starts_with("level_promotions_") || c.starts_with("level_demotions_");
+      });
+    }
+  });
+  env::LocomotionEnv& environment = *environment_owner;
+  rl::OnPolicyRunner& runner = *runner_owner;
+  rl::TrainingSession& session = *session_owner;
 
   const auto column = [&](const std::string& name) { return session.column(name); };
   rl::TrainingSteps steps;
@@ -77,7 +98,11 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     // function of the iteration alone, so that a resumed run continues the same schedule.
     environment.SetRewards(config.RewardsAt(runner.iteration() + 1));
     last_iteration = runner.RunIteration();
-    last_statistics = environment.TakeStatistics();
+    // Every rank's statistics, added in robot order (one process: its own).
+    const env::StatisticsParts parts = environment.TakeStatisticsParts();
+    last_statistics =
+        env::CombineStatistics(mpi::AllGather(parts.counts), mpi::AllGather(parts.robot_sums),
+                               environment.num_terrain_levels());
     return policy::ExpertLogRow(last_iteration, last_statistics, environment.dt_s(),
                                 session.wall_time_s());
   };
@@ -96,6 +121,7 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                   it.update.mean_kl, it.update.learning_rate, it.mean_action_std, it.steps_per_s);
     return std::string(line);
   };
+  GatheredEnvState gathered;  // data-parallel: every rank's block, on rank 0
   steps.save = [&](h5::Writer& w, bool complete) {
     WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete, runner.iteration()));
     w.SetAttribute("/", "name", config.name);
@@ -104,8 +130,16 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
     w.SetAttribute("/", "joint_names", model->config.joint_names);
     rl::WriteLearnerState(runner, w);
-    environment.SaveState(w, "/env_state");
+    if (parallel.size > 1)
+      gathered.Write(w, "/env_state");
+    else
+      environment.SaveState(w, "/env_state");
   };
+  if (parallel.size > 1)
+    steps.prepare_save = [&] {
+      runner.ppo().ExchangeActionNoiseStreams();
+      gathered.Gather(environment, "/env_state");
+    };
   const rl::TrainingOutcome outcome = session.Run(steps);
 
   TrainExpertSummary summary;

@@ -10,6 +10,7 @@
 #include "core/config_recipe.h"
 #include "core/provenance.h"
 #include "policy/train_expert_config.h"
+#include "rl/ppo.h"
 
 namespace mtac::stages {
 
@@ -21,6 +22,10 @@ struct TrainExpertOptions {
   bool quiet = false;                       // no progress lines
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the iteration
   ConfigRecipe recipe;  // how the config was composed (--profile, --set), recorded in the file
+  // Under mpirun (docs/cluster.md): this rank's place. Every rank calls RunTrainExpert; each
+  // simulates its block of the robots, rank 0 alone writes. Setup errors are agreed
+  // (mpi::AgreedError on every rank); the result is the file one process writes.
+  rl::DataParallel parallel;
 };
 
 struct TrainExpertSummary {

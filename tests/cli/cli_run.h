@@ -18,13 +18,13 @@ struct RunResult {
   std::string err;
 };
 
-// `mtac ARGS` run in `cwd`, its output captured in files under `scratch`.
-inline RunResult RunMtac(const std::filesystem::path& cwd, const std::string& args,
-                         const std::filesystem::path& scratch) {
-  const std::string command = "cd '" + cwd.string() + "' && " + MTAC_BINARY + " " + args + " >'" +
-                              (scratch / "stdout").string() + "' 2>'" +
-                              (scratch / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
+// The shell command `command` run in `cwd`, its output captured in files under `scratch`.
+inline RunResult RunCaptured(const std::filesystem::path& cwd, const std::string& command,
+                             const std::filesystem::path& scratch) {
+  const std::string line = "cd '" + cwd.string() + "' && (" + command + ") >'" +
+                           (scratch / "stdout").string() + "' 2>'" + (scratch / "stderr").string() +
+                           "'";
+  const int status = std::system(line.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   // A shell reports a child killed by signal N as exit status 128 + N.
@@ -34,8 +34,26 @@ inline RunResult RunMtac(const std::filesystem::path& cwd, const std::string& ar
   return r;
 }
 
+// `mtac ARGS` run in `cwd`, its output captured in files under `scratch`.
+inline RunResult RunMtac(const std::filesystem::path& cwd, const std::string& args,
+                         const std::filesystem::path& scratch) {
+  return RunCaptured(cwd, std::string(MTAC_BINARY) + " " + args, scratch);
+}
+
 inline RunResult RunMtac(const TempDir& dir, const std::string& args) {
   return RunMtac(dir.path(), args, dir.path());
+}
+
+// `mpirun --oversubscribe -np N mtac ARGS` in `dir` (MTAC_MPIEXEC, tests/CMakeLists.txt), then
+// `more` as given: e.g. " : -np 1 " + MTAC_BINARY + " ..." for a rank with other arguments. CI
+// runs as root, which OpenMPI refuses unless told: this command line tells it, nothing else.
+inline RunResult RunMpirun(const TempDir& dir, int n, const std::string& args,
+                           const std::string& more = "") {
+  return RunCaptured(dir.path(),
+                     std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                         MTAC_MPIEXEC + " --oversubscribe -np " + std::to_string(n) + " " +
+                         MTAC_BINARY + " " + args + more,
+                     dir.path());
 }
 
 // The folder of a tiny pipeline: configs/ (a link to the project's, for the profiles), and

@@ -1,14 +1,12 @@
 // `mpirun -np N mtac evaluate` (docs/cluster.md) through the real binary and OpenMPI's mpirun:
 // 2 and 3 ranks write the file one process writes (every dataset, the fingerprint), a failure
 // ends every rank with one error line and leaves nothing, and commands that do not divide their
-// work refuse to run under mpirun. Skipped when mtac was built without MPI. CI runs as root,
-// which mpirun refuses unless told: the test tells it in its own command lines only.
-
-#include <sys/wait.h>
+// work refuse to run under mpirun (train-expert: mpi_train_test.cc). Skipped when mtac was built
+// without MPI. CI runs as root, which mpirun refuses unless told: the test tells it in its own
+// command lines only (cli_run.h).
 
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <string>
 
 #include "cli/cli_run.h"
@@ -41,19 +39,8 @@ struct Folder {
       REQUIRE(r.exit_code == 0);
     }
   }
-  // mpirun -np n mtac ARGS, in the folder.
   mtac::testing::RunResult Mpirun(int n, const std::string& args) const {
-    const std::string command = "cd '" + dir.path().string() +
-                                "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
-                                MTAC_MPIEXEC + " --oversubscribe -np " + std::to_string(n) + " " +
-                                MTAC_BINARY + " " + args + " >'" + (dir / "stdout").string() +
-                                "' 2>'" + (dir / "stderr").string() + "'";
-    const int status = std::system(command.c_str());
-    mtac::testing::RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = mtac::testing::ReadText(dir / "stdout");
-    r.err = mtac::testing::ReadText(dir / "stderr");
-    return r;
+    return mtac::testing::RunMpirun(dir, n, args);
   }
 };
 
@@ -110,8 +97,8 @@ TEST_CASE("under mpirun a failure is one error line on every rank's behalf, noth
   CHECK(lines == 1);
   CHECK(r.err.find("bad.yaml: seed: expected a non-negative integer") != std::string::npos);
   CHECK_FALSE(fs::exists(f.dir / "bad.h5"));
-  const auto t = f.Mpirun(2, "train-expert --config expert.yaml --profile smoke --quiet");
+  const auto t = f.Mpirun(2, "train-high --config high.yaml --profile smoke --quiet");
   CHECK(t.exit_code != 0);
-  CHECK(t.err.find("only `mtac evaluate` runs under mpirun (got 'train-expert')") !=
-        std::string::npos);
+  CHECK(t.err.find("only `mtac evaluate`, `mtac train-expert` and `mtac bench train` run under "
+                   "mpirun (got 'train-high')") != std::string::npos);
 }
