@@ -57,18 +57,19 @@ void PrintError(const std::string& message) {
 int main(int argc, char** argv) {
   const MpiSession mpi(&argc, &argv);
   mtac::h5::PrepareHdf5();
-  // Only evaluate, train-expert and bench train divide their work among the ranks of an mpirun;
-  // any other command would run as N copies writing the same files.
+  // Only evaluate, the two trainings and bench train divide their work among the ranks of an
+  // mpirun; any other command would run as N copies writing the same files.
   if (mtac::mpi::Size() > 1) {
     std::vector<std::string> words;  // the command and its subcommand
     for (int i = 1; i < argc && words.size() < 2; ++i)
       if (argv[i][0] != '-') words.push_back(argv[i]);
     const std::string command = words.empty() ? "" : words[0];
     const bool bench_train = command == "bench" && words.size() == 2 && words[1] == "train";
-    if (command != "evaluate" && command != "train-expert" && !bench_train) {
+    if (command != "evaluate" && command != "train-expert" && command != "train-high" &&
+        !bench_train) {
       PrintError(
-          "mpirun: only `mtac evaluate`, `mtac train-expert` and `mtac bench train` run "
-          "under mpirun (got '" +
+          "mpirun: only `mtac evaluate`, `mtac train-expert`, `mtac train-high` and "
+          "`mtac bench train` run under mpirun (got '" +
           command + "'); run it as one process (docs/cluster.md)");
       return 1;
     }

@@ -1,7 +1,6 @@
 #include "cli/train_expert_command.h"
 
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -59,56 +58,38 @@ void PrintSummary(const policy::TrainExpertConfig& config, const stages::TrainEx
 // A setup error on any rank ends every rank with that one line; a failure in the middle of the
 // run, which the other ranks cannot learn of, ends them all through MPI_Abort.
 void RunTrainExpertUnderMpi(const TrainingCommandOptions& options) {
-  const int rank = mpi::Rank(), size = mpi::Size();
   policy::TrainExpertConfig config;
   std::string yaml;
   stages::TrainExpertOptions run;
   std::unique_ptr<OutputLock> lock;
-  int train = 1;
-  mpi::RunAgreed([&] {
+  const auto load = [&] {
     ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
     config =
         config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options.config, "train_expert"));
     yaml = config::ToYaml(config);
     run.out = TrainingOutput(options, config.name);
-    if (rank == 0) {
-      lock = std::make_unique<OutputLock>(run.out);
-      train = DecideStart(options, config, yaml, run);
-    }
-  });
-  // Every rank must train the same run: a rank launched with other arguments would silently train
-  // another batch. One process's whole command line is compared (threads aside, which change
-  // nothing).
-  const std::vector<uint64_t> run_ids = mpi::AllGather(std::vector<uint64_t>{
-      std::hash<std::string>{}(yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
-                               (options.force ? " force" : ""))});
-  for (int r = 1; r < size; ++r)
-    if (run_ids[r] != run_ids[0])
-      throw mpi::AgreedError("mpirun: rank " + std::to_string(r) +
-                             " was given another run than rank 0 (config, --set, --profile, "
-                             "--out or --resume differ): every rank must train the same run");
-  if (!mpi::Broadcast(train)) return;
-  run.resume = mpi::Broadcast(run.resume);
+    return yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
+           (options.force ? " force" : "");
+  };
+  const auto decide = [&](bool& resume) {
+    lock = std::make_unique<OutputLock>(run.out);
+    const bool train = DecideStart(options, config, yaml, run);
+    resume = run.resume;
+    return train;
+  };
+  if (!AgreeToTrainUnderMpi("train-expert", load, decide, run.resume)) return;
   run.num_threads = options.threads;
   run.quiet = options.quiet;
   run.recipe = {options.config.profile, options.config.sets};
   run.stop = InstallStopHandlers();
-  run.parallel = {rank, size};
+  run.parallel = {mpi::Rank(), mpi::Size()};
   stages::TrainExpertSummary s;
-  try {
-    s = stages::RunTrainExpert(config, yaml, run);
-  } catch (const mpi::AgreedError&) {
-    throw;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mtac: error: %s (rank %d)\n", e.what(), rank);
-    std::fflush(stderr);
-    mpi::Abort(1);
-  }
-  if (rank != 0) {
+  RunRankOrAbort([&] { s = stages::RunTrainExpert(config, yaml, run); });
+  if (mpi::Rank() != 0) {
     if (s.interrupted) throw ExitStatus{130};
     return;
   }
-  PrintSummary(config, s, run.out, " on " + std::to_string(size) + " ranks");
+  PrintSummary(config, s, run.out, " on " + std::to_string(mpi::Size()) + " ranks");
   ExitIfInterrupted("train-expert", s.interrupted);
 }
 

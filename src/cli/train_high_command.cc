@@ -6,11 +6,74 @@
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "core/mpi_world.h"
 #include "core/output_lock.h"
 #include "hrl/high_policy_file.h"
 #include "stages/train_high_stage.h"
 
 namespace mtac::cli {
+namespace {
+
+// Whether to train: false when --out is up to date; sets run.resume when it is resumable.
+bool DecideStart(const TrainingCommandOptions& options, const hrl::TrainHighConfig& config,
+                 const std::string& yaml, stages::TrainHighOptions& run) {
+  run.resume = options.resume;
+  if (options.resume || options.force) return true;
+  const TrainingStart start = DecideTrainingStart(
+      "train-high", run.out, hrl::TrainHighHeader(config, yaml, /*complete=*/true, -1),
+      config.train.max_iterations);
+  if (start == TrainingStart::kSkip) return false;
+  run.resume = start == TrainingStart::kResume;
+  return true;
+}
+
+void PrintSummary(const hrl::TrainHighConfig& config, const stages::TrainHighSummary& s,
+                  const std::filesystem::path& out, const std::string& where) {
+  std::printf(
+      "train-high: %s %s at iteration %lld in %.1f s%s; success rate %.3f, return %.2f; "
+      "wrote %s\n",
+      config.name.c_str(), s.interrupted ? "interrupted" : "finished",
+      static_cast<long long>(s.iterations_done), s.wall_time_s, where.c_str(), s.final_success_rate,
+      s.final_mean_return, out.c_str());
+}
+
+// `mpirun -np N mtac train-high ...` (docs/cluster.md): as train-expert under mpirun.
+void RunTrainHighUnderMpi(const TrainingCommandOptions& options) {
+  hrl::TrainHighConfig config;
+  std::string yaml;
+  stages::TrainHighOptions run;
+  std::unique_ptr<OutputLock> lock;
+  const auto load = [&] {
+    ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
+    config = config::Load<hrl::TrainHighConfig>(MakeLoadRequest(options.config, "train_high"));
+    yaml = config::ToYaml(config);
+    run.out = TrainingOutput(options, config.name);
+    return yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
+           (options.force ? " force" : "");
+  };
+  const auto decide = [&](bool& resume) {
+    lock = std::make_unique<OutputLock>(run.out);
+    const bool train = DecideStart(options, config, yaml, run);
+    resume = run.resume;
+    return train;
+  };
+  if (!AgreeToTrainUnderMpi("train-high", load, decide, run.resume)) return;
+  run.num_threads = options.threads;
+  run.quiet = options.quiet;
+  run.recipe = {options.config.profile, options.config.sets};
+  run.stop = InstallStopHandlers();
+  run.parallel = {mpi::Rank(), mpi::Size()};
+  stages::TrainHighSummary s;
+  RunRankOrAbort([&] { s = stages::RunTrainHigh(config, yaml, run); });
+  if (mpi::Rank() != 0) {
+    if (s.interrupted) throw ExitStatus{130};
+    return;
+  }
+  PrintSummary(config, s, run.out, " on " + std::to_string(mpi::Size()) + " ranks");
+  ExitIfInterrupted("train-high", s.interrupted);
+}
+
+}  // namespace
 
 void AddTrainHighCommand(CLI::App& app) {
   auto options = std::make_shared<TrainingCommandOptions>();
@@ -21,6 +84,10 @@ void AddTrainHighCommand(CLI::App& app) {
                      "High-level policy file (default: artifacts/policies/NAME.h5)",
                      "Continue training from --out (same config; train.* may change)");
   command->callback([options] {
+    if (mpi::Size() > 1) {
+      RunTrainHighUnderMpi(*options);
+      return;
+    }
     const auto config =
         config::Load<hrl::TrainHighConfig>(MakeLoadRequest(options->config, "train_high"));
     const std::string yaml = config::ToYaml(config);
@@ -31,26 +98,13 @@ void AddTrainHighCommand(CLI::App& app) {
     stages::TrainHighOptions run;
     run.out = TrainingOutput(*options, config.name);
     const OutputLock lock(run.out);
-    run.resume = options->resume;
-    if (!options->resume && !options->force) {
-      const TrainingStart start = DecideTrainingStart(
-          "train-high", run.out,
-          hrl::TrainHighHeader(config, yaml, /*complete=*/true, /*iteration=*/-1),
-          config.train.max_iterations);
-      if (start == TrainingStart::kSkip) return;
-      run.resume = start == TrainingStart::kResume;
-    }
+    if (!DecideStart(*options, config, yaml, run)) return;
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     run.recipe = {options->config.profile, options->config.sets};
     run.stop = InstallStopHandlers();
     const auto s = stages::RunTrainHigh(config, yaml, run);
-    std::printf(
-        "train-high: %s %s at iteration %lld in %.1f s; success rate %.3f, return %.2f; "
-        "wrote %s\n",
-        config.name.c_str(), s.interrupted ? "interrupted" : "finished",
-        static_cast<long long>(s.iterations_done), s.wall_time_s, s.final_success_rate,
-        s.final_mean_return, run.out.c_str());
+    PrintSummary(config, s, run.out, "");
     ExitIfInterrupted("train-high", s.interrupted);
   });
 }

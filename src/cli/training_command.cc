@@ -3,6 +3,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
+
+#include "core/mpi_world.h"
 
 namespace mtac::cli {
 namespace {
@@ -34,6 +37,39 @@ const std::atomic<bool>* InstallStopHandlers() {
   std::signal(SIGINT, RequestTrainingStop);
   std::signal(SIGTERM, RequestTrainingStop);
   return &g_stop_requested;
+}
+
+bool AgreeToTrainUnderMpi(const std::string& stage, const std::function<std::string()>& load,
+                          const std::function<bool(bool& resume)>& decide, bool& resume) {
+  std::string identity;
+  int train = 1;
+  mpi::RunAgreed([&] {
+    identity = load();
+    if (mpi::Rank() == 0) train = decide(resume);
+  });
+  // A rank launched with other arguments would silently train another batch.
+  const std::vector<uint64_t> ids =
+      mpi::AllGather(std::vector<uint64_t>{std::hash<std::string>{}(identity)});
+  for (size_t r = 1; r < ids.size(); ++r)
+    if (ids[r] != ids[0])
+      throw mpi::AgreedError("mpirun: rank " + std::to_string(r) +
+                             " was given another run than rank 0 (config, --set, --profile, "
+                             "--out, --resume or --force differ): every rank of " +
+                             stage + " must train the same run");
+  resume = mpi::Broadcast(resume ? 1 : 0) != 0;
+  return mpi::Broadcast(train) != 0;
+}
+
+void RunRankOrAbort(const std::function<void()>& train) {
+  try {
+    train();
+  } catch (const mpi::AgreedError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mtac: error: %s (rank %d)\n", e.what(), mpi::Rank());
+    std::fflush(stderr);
+    mpi::Abort(1);
+  }
 }
 
 void ExitIfInterrupted(const std::string& stage, bool interrupted) {

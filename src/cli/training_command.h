@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -43,5 +44,18 @@ struct ExitStatus {
 // After a run that a stop request interrupted: says how to continue and ends mtac with status 130
 // (throws ExitStatus).
 void ExitIfInterrupted(const std::string& stage, bool interrupted);
+
+// Under `mpirun -np N` (docs/cluster.md), on every rank: `load` loads the config and returns the
+// run's identity (the resolved config, --out, --resume, --force: what every rank must be given
+// alike), then rank 0 alone runs `decide`, which takes the output lock, may print, and returns
+// whether to train (false: --out is up to date) and sets `resume`. A failure of either on any rank
+// ends every rank with that one line (mpi::AgreedError), as do ranks given different runs.
+// Returns whether to train, with rank 0's `resume` on every rank.
+bool AgreeToTrainUnderMpi(const std::string& stage, const std::function<std::string()>& load,
+                          const std::function<bool(bool& resume)>& decide, bool& resume);
+// Runs one rank's part of a training under mpirun. An mpi::AgreedError is rethrown (every rank
+// has it); any other failure reached this rank only, so it is printed with the rank and every rank
+// is ended at once (mpi::Abort), the last checkpoint kept.
+void RunRankOrAbort(const std::function<void()>& train);
 
 }  // namespace mtac::cli

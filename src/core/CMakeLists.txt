@@ -6,6 +6,7 @@ add_library(mtac_core STATIC output_lock.cc
   hdf5_handle.cc
   hdf5_reader.cc
   hdf5_writer.cc
+  hdf5_bytes.cc
   hdf5_concatenate.cc
   provenance.cc
   config_recipe.cc

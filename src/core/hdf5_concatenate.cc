@@ -28,32 +28,37 @@ void Concatenate(const std::vector<const Reader*>& parts, const std::string& nam
 
 }  // namespace
 
+void ConcatenateDataset(const std::vector<const Reader*>& parts, const std::string& name,
+                        Writer& out) {
+  ThrowUnless(!parts.empty(), "ConcatenateDataset: no parts");
+  const std::string type = parts[0]->ElementType(name);
+  for (const Reader* p : parts)
+    if (p->ElementType(name) != type)
+      throw Error(p->path().string() + ": " + name + ": its type differs from that in " +
+                  parts[0]->path().string());
+  if (type == "float")
+    Concatenate<float>(parts, name, out);
+  else if (type == "double")
+    Concatenate<double>(parts, name, out);
+  else if (type == "int8")
+    Concatenate<int8_t>(parts, name, out);
+  else if (type == "uint8")
+    Concatenate<uint8_t>(parts, name, out);
+  else if (type == "int32")
+    Concatenate<int32_t>(parts, name, out);
+  else if (type == "int64")
+    Concatenate<int64_t>(parts, name, out);
+  else if (type == "uint64")
+    Concatenate<uint64_t>(parts, name, out);
+  else
+    throw Error(parts[0]->path().string() + ": " + name + ": not a numeric dataset");
+}
+
 void ConcatenateDatasets(const std::vector<const Reader*>& parts, const std::string& group,
                          Writer& out) {
   ThrowUnless(!parts.empty(), "ConcatenateDatasets: no parts");
-  for (const std::string& name : parts[0]->ListDatasets(group)) {
-    const std::string type = parts[0]->ElementType(name);
-    for (const Reader* p : parts)
-      if (p->ElementType(name) != type)
-        throw Error(p->path().string() + ": " + name + ": its type differs from that in " +
-                    parts[0]->path().string());
-    if (type == "float")
-      Concatenate<float>(parts, name, out);
-    else if (type == "double")
-      Concatenate<double>(parts, name, out);
-    else if (type == "int8")
-      Concatenate<int8_t>(parts, name, out);
-    else if (type == "uint8")
-      Concatenate<uint8_t>(parts, name, out);
-    else if (type == "int32")
-      Concatenate<int32_t>(parts, name, out);
-    else if (type == "int64")
-      Concatenate<int64_t>(parts, name, out);
-    else if (type == "uint64")
-      Concatenate<uint64_t>(parts, name, out);
-    else
-      throw Error(parts[0]->path().string() + ": " + name + ": not a numeric dataset");
-  }
+  for (const std::string& name : parts[0]->ListDatasets(group))
+    ConcatenateDataset(parts, name, out);
 }
 
 }  // namespace mtac::h5

@@ -17,5 +17,8 @@ namespace mtac::h5 {
 // copied.
 void ConcatenateDatasets(const std::vector<const Reader*>& parts, const std::string& group,
                          Writer& out);
+// The same for the one dataset `name`.
+void ConcatenateDataset(const std::vector<const Reader*>& parts, const std::string& name,
+                        Writer& out);
 
 }  // namespace mtac::h5

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/mpi_world.h"
 #include "env/evaluation_config.h"
 #include "hrl/categorical_policy.h"
 #include "hrl/high_level_reward.h"
@@ -21,8 +22,10 @@ constexpr char kOtherFamily[] = "other";  // outside every tile (borders)
 
 }  // namespace
 
-HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_threads)
+HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_threads,
+                                   rl::DataParallel parallel)
     : config_(config),
+      parallel_(parallel),
       actor_ws_(rl::MlpShape{1, {1}, 1}, 1),
       critic_ws_(rl::MlpShape{1, {1}, 1}, 1) {
   // Everything that can fail on bad input is loaded before training starts.
@@ -51,6 +54,23 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
     }
   }
   family_index.emplace(kOtherFamily, 0);
+  // This rank's block of the whole batch (rl/ppo.h), cut by the groups.
+  for (const Group& g : groups_) num_robots_ += g.num_envs;
+  ThrowUnless(config.ppo.num_work_shards >= parallel.size,
+              "ppo.num_work_shards = " + std::to_string(config.ppo.num_work_shards) +
+                  " is smaller than the " + std::to_string(parallel.size) +
+                  " ranks of this mpirun: each rank computes at least one shard");
+  rl::Ppo::LocalEnvs(config.ppo.num_work_shards, num_robots_, parallel, first_robot_,
+                     num_local_robots_);
+  for (int group_offset = 0; Group & g : groups_) {
+    g.total_envs = g.num_envs;
+    const int first = std::clamp(first_robot_ - group_offset, 0, g.total_envs);
+    const int end = std::clamp(first_robot_ + num_local_robots_ - group_offset, 0, g.total_envs);
+    g.first_local = first;
+    g.num_envs = end - first;
+    g.offset = group_offset + first;
+    group_offset += g.total_envs;
+  }
   for (auto& [name, index] : family_index) {
     index = static_cast<int>(families_.size());
     families_.push_back(name);
@@ -61,17 +81,19 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
     Group& g = groups_[k];
     if (g.map)
       for (const auto& t : g.map->tiles) g.tile_family.push_back(family_index.at(t.family));
+    if (g.num_envs == 0) continue;  // none of this rank's robots
     const env::EnvConfig env_config =
-        env::EvaluationEnvConfig(low.env, g.num_envs, config.episodes.episode_length_s, g.file);
+        env::EvaluationEnvConfig(low.env, g.total_envs, config.episodes.episode_length_s, g.file);
     g.env = std::make_unique<env::LocomotionEnv>(
-        env_config, model_, g.map, DeriveSeed(config.seed, "env_group", k), num_threads);
+        env_config, model_, g.map, DeriveSeed(config.seed, "env_group", k), num_threads,
+        env::RobotBlock{g.first_local, g.num_envs});
     if (g.env->observation_size() != experts_->policies.front().observation_size)
       throw Error(experts_->paths.front().string() + ": observation size " +
                   std::to_string(experts_->policies.front().observation_size) +
                   " differs from its environment's " + std::to_string(g.env->observation_size()));
     g.controller = std::make_unique<MtacController>(experts_, config.controller, g.num_envs, dt_s_);
-    g.offset = num_robots_;
-    num_robots_ += g.num_envs;
+    high_observation_size_ = g.controller->high_observation_size();
+    high_action_size_ = g.controller->high_action_size();
     g.observations.resize(static_cast<size_t>(g.num_envs) * g.env->observation_size());
     g.actions.resize(static_cast<size_t>(g.num_envs) * g.env->action_size());
     g.rewards.resize(g.num_envs);
@@ -80,7 +102,7 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
   }
   const int obs_size = high_observation_size(), act_size = high_action_size();
   ppo_ = std::make_unique<rl::Ppo>(config.ppo, num_robots_, obs_size, act_size, config.seed,
-                                   num_threads);
+                                   num_threads, parallel);
   if (config.controller.selector == "categorical")
     categorical_ = std::make_unique<CategoricalPpoUpdate>(*ppo_, experts_->size());
   actor_ws_ = rl::MlpWorkspace(ppo_->model().actor().shape(), num_robots_);
@@ -97,6 +119,7 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
     robots_[i].noise_rng = MakeRng(config.seed, "high_action_noise", i);
   }
   for (Group& g : groups_) {
+    if (!g.env) continue;
     for (int j = 0; j < g.num_envs; ++j) {
       RobotState& r = robots_[g.offset + j];
       r.course = SampleEpisodeCourse(g.map.get(), g.start_tiles, config_.episodes, r.episode_rng);
@@ -154,37 +177,38 @@ void HighLevelTrainer::DecideDue(Group& g, IterationCounts& counts) {
     std::copy(row.begin(), row.end(), batch_obs_.begin() + static_cast<size_t>(r) * obs_size);
   }
   const rl::ActorCritic& model = ppo_->model();
-  const rl::ConstMatrixMap input(batch_obs_.data(), n, obs_size);
-  model.actor().Forward(model.params(), input, actor_ws_);
-  model.critic().Forward(model.params(), input, critic_ws_);
-  const rl::ConstMatrixMap means = actor_ws_.output();
-  const rl::ConstMatrixMap values = critic_ws_.output();
   const float* std = model.action_std();
   rl::RolloutStorage& s = ppo_->storage();
   for (int r = 0; r < n; ++r) {
+    // One row at a time, as policy/policy_inference.h: a batched product would make a robot's
+    // decision depend, in its last bits, on which robots are due with it (and, under mpirun, on
+    // which of them this rank holds).
+    const rl::ConstMatrixMap input(batch_obs_.data() + static_cast<size_t>(r) * obs_size, 1,
+                                   obs_size);
+    model.actor().Forward(model.params(), input, actor_ws_);
+    model.critic().Forward(model.params(), input, critic_ws_);
+    const float* mean = actor_ws_.output().data();
     const int local = due[r];
     const int robot = g.offset + local;
     RobotState& st = robots_[robot];
-    const float value = values(r, 0);
+    const float value = critic_ws_.output()(0, 0);
     FinishTransition(st, robot, /*done=*/false, value);
     if (categorical_) {  // [one-hot(k), u]: k ~ softmax(logits), u ~ N(mu, s^2)
       const int E = experts_->size();
-      const int k = SampleCategorical(
-          std::span<const float>(means.data() + static_cast<size_t>(r) * act_size, E),
-          st.noise_rng);
+      const int k = SampleCategorical(std::span<const float>(mean, E), st.noise_rng);
       for (int j = 0; j < E; ++j) batch_action_[j] = j == k ? 1.0f : 0.0f;
       for (int j = E; j < act_size; ++j)
-        batch_action_[j] = means(r, j) + std[j] * static_cast<float>(st.noise_rng.Normal());
+        batch_action_[j] = mean[j] + std[j] * static_cast<float>(st.noise_rng.Normal());
     } else {
       for (int k = 0; k < act_size; ++k)
-        batch_action_[k] = means(r, k) + std[k] * static_cast<float>(st.noise_rng.Normal());
+        batch_action_[k] = mean[k] + std[k] * static_cast<float>(st.noise_rng.Normal());
     }
     if (st.recorded < s.num_steps()) {
       st.row = static_cast<int64_t>(st.recorded) * num_robots_ + robot;
       std::copy(batch_obs_.begin() + static_cast<size_t>(r) * obs_size,
                 batch_obs_.begin() + static_cast<size_t>(r + 1) * obs_size, s.observation(st.row));
       std::copy(batch_action_.begin(), batch_action_.end(), s.action(st.row));
-      for (int k = 0; k < act_size; ++k) s.action_mean(st.row)[k] = means(r, k);
+      for (int k = 0; k < act_size; ++k) s.action_mean(st.row)[k] = mean[k];
       s.values[st.row] = value;
       s.log_probs[st.row] = static_cast<float>(
           categorical_
@@ -198,7 +222,7 @@ void HighLevelTrainer::DecideDue(Group& g, IterationCounts& counts) {
     }
     g.controller->Decide(local, batch_action_);
     ++counts.decisions;
-    counts.sum_duration_s += g.controller->decision(local).duration_steps * dt_s_;
+    counts.robots[robot].duration_steps += g.controller->decision(local).duration_steps;
   }
 }
 
@@ -234,7 +258,7 @@ void HighLevelTrainer::AfterStep(Group& g, int group_index, IterationCounts& cou
     }
     ++r.duration_steps;
     ++counts.control_steps;
-    if (!fell) counts.sum_lin_vel_error_mps += std::sqrt(in.lin_vel_error_sq);
+    if (!fell) counts.robots[robot].sum_lin_vel_error_mps += std::sqrt(in.lin_vel_error_sq);
     const int expert = g.controller->decision(j).expert;
     ++counts.family_expert_steps[FamilyAt(g, p.x(), p.y())][expert];
     if (fell || reached || out || time_out) {
@@ -248,12 +272,12 @@ void HighLevelTrainer::AfterStep(Group& g, int group_index, IterationCounts& cou
       FinishTransition(r, robot, /*done=*/true, 0.0f);
       ++counts.episodes;
       ++counts.group_episodes[group_index];
-      counts.sum_return += r.episode_return;
+      counts.robots[robot].sum_return += r.episode_return;
       counts.successes += reached;
       counts.group_successes[group_index] += reached;
       counts.falls += fell || out;
       counts.time_outs += time_out;
-      if (reached) counts.sum_time_to_goal_s += r.episode_steps * dt_s_;
+      if (reached) counts.robots[robot].sum_time_to_goal_s += r.episode_steps * dt_s_;
       StartEpisode(g, j);
       restarted = true;
     }
@@ -268,15 +292,78 @@ void HighLevelTrainer::AfterStep(Group& g, int group_index, IterationCounts& cou
 void HighLevelTrainer::BootstrapTimeOuts() {
   if (cut_decisions_.empty()) return;
   const int n = static_cast<int>(cut_decisions_.size());
+  const int size = high_observation_size();
   const rl::ActorCritic& model = ppo_->model();
-  model.critic().Forward(
-      model.params(), rl::ConstMatrixMap(cut_obs_.data(), n, high_observation_size()), critic_ws_);
-  const rl::ConstMatrixMap values = critic_ws_.output();
   rl::RolloutStorage& s = ppo_->storage();
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < n; ++k) {  // row by row, as in DecideDue
+    model.critic().Forward(
+        model.params(),
+        rl::ConstMatrixMap(cut_obs_.data() + static_cast<size_t>(k) * size, 1, size), critic_ws_);
     s.rewards[cut_decisions_[k].row] +=
-        static_cast<float>(cut_decisions_[k].discount * values(k, 0));
+        static_cast<float>(cut_decisions_[k].discount * critic_ws_.output()(0, 0));
+  }
   cut_decisions_.clear();
+}
+
+void HighLevelTrainer::ExchangeIteration(IterationCounts& counts) {
+  if (parallel_.size > 1) {
+    ppo_->ExchangeRollout();
+    // This rank's robots: their K durations and last value; every rank's, in robot order.
+    const int K = ppo_->storage().num_steps();
+    std::vector<double> mine;
+    std::vector<int64_t> my_counts = {counts.episodes,  counts.successes,     counts.falls,
+                                      counts.time_outs, counts.control_steps, counts.decisions};
+    for (int i = first_robot_; i < first_robot_ + num_local_robots_; ++i) {
+      for (int t = 0; t < K; ++t)
+        mine.push_back(durations_[static_cast<size_t>(t) * num_robots_ + i]);
+      mine.push_back(last_values_[i]);
+      const RobotSums& r = counts.robots[i];
+      mine.insert(mine.end(), {r.sum_return, r.sum_time_to_goal_s, r.sum_lin_vel_error_mps,
+                               static_cast<double>(r.duration_steps)});
+    }
+    for (const auto* v : {&counts.group_episodes, &counts.group_successes})
+      my_counts.insert(my_counts.end(), v->begin(), v->end());
+    for (const auto& f : counts.family_expert_steps)
+      my_counts.insert(my_counts.end(), f.begin(), f.end());
+    const std::vector<double> all = mpi::AllGather(mine);
+    const size_t width = static_cast<size_t>(K) + 5;
+    for (int i = 0; i < num_robots_; ++i) {  // the blocks are in robot order
+      const double* v = all.data() + static_cast<size_t>(i) * width;
+      for (int t = 0; t < K; ++t)
+        durations_[static_cast<size_t>(t) * num_robots_ + i] = static_cast<int32_t>(v[t]);
+      last_values_[i] = static_cast<float>(v[K]);
+      counts.robots[i] = {v[K + 1], v[K + 2], v[K + 3], static_cast<long>(v[K + 4])};
+    }
+    const std::vector<int64_t> all_counts = mpi::AllGather(my_counts);
+    IterationCounts total;
+    total.group_episodes.assign(groups_.size(), 0);
+    total.group_successes.assign(groups_.size(), 0);
+    total.family_expert_steps = counts.family_expert_steps;
+    for (auto& f : total.family_expert_steps) std::fill(f.begin(), f.end(), 0);
+    const size_t n = my_counts.size();
+    for (size_t at = 0; at < all_counts.size(); at += n) {
+      const int64_t* c = all_counts.data() + at;
+      total.episodes += c[0];
+      total.successes += c[1];
+      total.falls += c[2];
+      total.time_outs += c[3];
+      total.control_steps += c[4];
+      total.decisions += c[5];
+      size_t k = 6;
+      for (auto* v : {&total.group_episodes, &total.group_successes})
+        for (long& x : *v) x += c[k++];
+      for (auto& f : total.family_expert_steps)
+        for (long& x : f) x += c[k++];
+    }
+    total.robots = std::move(counts.robots);
+    counts = std::move(total);
+  }
+  for (const RobotSums& r : counts.robots) {
+    counts.sum_return += r.sum_return;
+    counts.sum_time_to_goal_s += r.sum_time_to_goal_s;
+    counts.sum_lin_vel_error_mps += r.sum_lin_vel_error_mps;
+    counts.sum_duration_s += r.duration_steps * dt_s_;
+  }
 }
 
 std::vector<std::string> HighLevelTrainer::LogColumns() const {
@@ -303,6 +390,7 @@ std::vector<double> HighLevelTrainer::RunIteration(
   counts.group_episodes.assign(groups_.size(), 0);
   counts.group_successes.assign(groups_.size(), 0);
   counts.family_expert_steps.assign(families_.size(), std::vector<long>(num_experts, 0));
+  counts.robots.assign(static_cast<size_t>(num_robots_), RobotSums{});
   // Every robot decides afresh at the start of an iteration (the previous iteration's last,
   // unrecorded decisions are cut), then records its first num_steps_per_env decisions.
   for (Group& g : groups_)
@@ -312,20 +400,24 @@ std::vector<double> HighLevelTrainer::RunIteration(
     r.recorded = 0;
   }
   const int K = ppo_->storage().num_steps();
+  // Every rank steps until the robots of every rank have recorded their decisions.
   auto all_recorded = [&] {
-    for (const RobotState& r : robots_)
-      if (r.recorded < K) return false;
-    return true;
+    bool done = true;
+    for (int i = first_robot_; i < first_robot_ + num_local_robots_; ++i)
+      done &= robots_[i].recorded >= K;
+    return !mpi::AnyTrue(!done);
   };
   while (!all_recorded()) {
     for (size_t k = 0; k < groups_.size(); ++k) {
       Group& g = groups_[k];
+      if (!g.env) continue;
       DecideDue(g, counts);
       g.controller->ComputeActions(*g.env, g.observations, g.actions);
       g.env->Step(g.actions, {g.observations, g.rewards, g.dones, g.time_outs});
       AfterStep(g, static_cast<int>(k), counts);
     }
   }
+  ExchangeIteration(counts);
   const auto t1 = std::chrono::steady_clock::now();
   // Semi-MDP returns and advantages, then rsl_rl's PPO update on the decisions.
   rl::RolloutStorage& s = ppo_->storage();

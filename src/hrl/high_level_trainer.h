@@ -7,6 +7,13 @@
 // (the Gaussian learner's, or the categorical selector's). Episodes are those of
 // hrl/high_level_task.h. Save and Load (high_level_trainer_state.cc) make a resumed run
 // bit-identical to an uninterrupted one.
+//
+// Data-parallel (docs/cluster.md, rl/ppo.h): rank r of N holds the robots of its PPO shards, a
+// block that may span several groups; a group's environment and controller on a rank hold only
+// that rank's robots of the group. A rank decides and steps its own robots until every rank's
+// robots have recorded their decisions, the decisions are exchanged, and the update is the one
+// process's. Statistics are kept per robot and added in robot order, so N ranks give the bits of
+// one process with the same ppo.num_work_shards.
 
 #include <chrono>
 #include <cstdint>
@@ -34,8 +41,8 @@ namespace mtac::hrl {
 class HighLevelTrainer {
  public:
   // Loads the experts and terrain files (errors name the file) and starts every robot's first
-  // episode.
-  HighLevelTrainer(const TrainHighConfig& config, int num_threads);
+  // episode (this rank's robots, under mpirun).
+  HighLevelTrainer(const TrainHighConfig& config, int num_threads, rl::DataParallel parallel = {});
 
   // One PPO iteration: collection, then the update. Returns the log row of LogColumns(), its
   // wall_time_s from `wall_time_s`. `on_rollout` (tests) sees the recorded decisions before the
@@ -45,17 +52,18 @@ class HighLevelTrainer {
       const std::function<void(const rl::RolloutStorage&)>& on_rollout);
   std::vector<std::string> LogColumns() const;
   // The learner, environments, controllers' histories, episodes and random streams, under
-  // /learner and /trainer_state.
+  // /learner and /trainer_state. Under mpirun every rank calls GatherState before rank 0 saves.
   void Save(h5::Writer& w) const;
   void Load(const h5::Reader& r);
+  void GatherState();
 
   int64_t iteration() const { return iteration_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
   const ExpertSet& experts() const { return *experts_; }
   // The high-level networks being trained.
   const rl::ActorCritic& model() const { return ppo_->model(); }
-  int high_observation_size() const { return groups_[0].controller->high_observation_size(); }
-  int high_action_size() const { return groups_[0].controller->high_action_size(); }
+  int high_observation_size() const { return high_observation_size_; }
+  int high_action_size() const { return high_action_size_; }
 
  private:
   // Robots on one terrain file with their environment and controller.
@@ -65,10 +73,15 @@ class HighLevelTrainer {
     std::shared_ptr<const terrain::TerrainMap> map;
     std::vector<terrain::Tile> start_tiles;  // curricula: tiles episodes may start from
     std::vector<int> tile_family;            // per map tile, index into the family list
+    // This rank's robots of the group: [first_local, first_local + num_envs) of its total_envs
+    // (all on one process), the first of them robot `offset` of the whole batch. Without any,
+    // env and controller are null.
     std::unique_ptr<env::LocomotionEnv> env;
     std::unique_ptr<MtacController> controller;
-    int offset = 0;  // global index of the group's first robot
+    int offset = 0;
     int num_envs = 0;
+    int first_local = 0;
+    int total_envs = 0;
     std::vector<float> observations, actions, rewards;
     std::vector<uint8_t> dones, time_outs;
   };
@@ -87,7 +100,12 @@ class HighLevelTrainer {
     int duration_steps = 0;
     int recorded = 0;  // transitions recorded this iteration
   };
-  // Sums over one iteration.
+  // Sums over one iteration: counts, and per robot (RobotSums, added in robot order) the sums
+  // of non-integers.
+  struct RobotSums {
+    double sum_return = 0.0, sum_time_to_goal_s = 0.0, sum_lin_vel_error_mps = 0.0;
+    long duration_steps = 0;  // of the decisions taken
+  };
   struct IterationCounts {
     long episodes = 0, successes = 0, falls = 0, time_outs = 0;
     double sum_return = 0.0, sum_time_to_goal_s = 0.0;
@@ -97,6 +115,7 @@ class HighLevelTrainer {
     double sum_duration_s = 0.0;
     std::vector<long> group_episodes, group_successes;
     std::vector<std::vector<long>> family_expert_steps;  // [family][expert]
+    std::vector<RobotSums> robots;                       // (num robots of the batch)
   };
   // A decision cut by the time limit this step: its storage row and the discount gamma^tau from
   // the decision's start to the cut.
@@ -111,10 +130,20 @@ class HighLevelTrainer {
   void AfterStep(Group& g, int group_index, IterationCounts& counts);
   void FinishTransition(RobotState& r, int robot, bool done, float next_value);
   void BootstrapTimeOuts();
+  // Data-parallel: every rank's recorded decisions (durations, last values) and counts on every
+  // rank; then the robots' sums are added in robot order. One process: only the sums.
+  void ExchangeIteration(IterationCounts& counts);
+  // This rank's part of the trainer state (all of it on one process); with `split_history`, a
+  // controller history as its counts and values (GatherState merges them).
+  void SaveBlock(h5::Writer& w, bool split_history) const;
   std::vector<double> LogRow(const IterationCounts& counts, const rl::UpdateStats& update,
                              double collection_s, double learning_s, double wall_time_s) const;
 
   TrainHighConfig config_;
+  rl::DataParallel parallel_;
+  int first_robot_ = 0, num_local_robots_ = 0;  // this rank's block of the batch
+  int high_observation_size_ = 0, high_action_size_ = 0;
+  std::vector<std::string> gathered_;  // rank 0: every rank's SaveBlock file, by GatherState
   std::shared_ptr<const ExpertSet> experts_;
   std::shared_ptr<const sim::RobotModel> model_;
   std::vector<std::filesystem::path> inputs_;

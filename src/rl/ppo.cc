@@ -160,6 +160,26 @@ void Ppo::ExchangeRollout() {
     if (env < first_local_env_ || env >= first_local_env_ + num_local_envs_) pack(env, false);
 }
 
+void Ppo::CheckReplicasAgree() const {
+  if (parallel_.size == 1) return;
+  // FNV-1a over the bytes of the learner's state.
+  uint64_t hash = 14695981039346656037ull;
+  const auto add = [&](const void* data, size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
+  };
+  add(model_.params(), sizeof(float) * model_.flat_size());
+  add(optimizer_.exp_avg(), sizeof(float) * optimizer_.size());
+  add(optimizer_.exp_avg_sq(), sizeof(float) * optimizer_.size());
+  add(&learning_rate_, sizeof(learning_rate_));
+  const std::vector<uint64_t> all = mpi::AllGather(std::vector<uint64_t>{hash});
+  for (size_t r = 1; r < all.size(); ++r)
+    if (all[r] != all[0])
+      throw mpi::AgreedError("data-parallel training: rank " + std::to_string(r) +
+                             "'s parameters or optimizer state differ from rank 0's (a bug, or "
+                             "ranks of different mtac builds)");
+}
+
 void Ppo::ExchangeActionNoiseStreams() {
   if (parallel_.size == 1) return;
   std::vector<uint64_t> mine;
@@ -280,6 +300,10 @@ UpdateStats Ppo::Update() {
 UpdateStats Ppo::Update(const MinibatchGradient& minibatch_gradient, std::span<float> gradient) {
   const int64_t total = static_cast<int64_t>(permutation_.size());
   const int minibatch = static_cast<int>(total / config_.num_mini_batches);
+  if (!replicas_checked_) {  // after initialisation or a resume, before the first step
+    CheckReplicasAgree();
+    replicas_checked_ = true;
+  }
   // One random permutation per iteration, reused for every epoch (rsl_rl's mini_batch_generator).
   std::iota(permutation_.begin(), permutation_.end(), int64_t{0});
   for (int64_t i = total - 1; i > 0; --i)
@@ -311,6 +335,9 @@ UpdateStats Ppo::Update(const MinibatchGradient& minibatch_gradient, std::span<f
   stats.mean_entropy /= n;
   stats.mean_kl /= n;
   stats.learning_rate = learning_rate_;
+#ifndef NDEBUG
+  CheckReplicasAgree();
+#endif
   return stats;
 }
 

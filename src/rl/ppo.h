@@ -85,6 +85,11 @@ class Ppo {
   // Before a checkpoint: the action-noise streams of every shard, advanced by their owners, on
   // every rank.
   void ExchangeActionNoiseStreams();
+  // Data-parallel: whether every rank holds the same parameters, Adam moments and learning rate
+  // (a hash of them compared with rank 0's); throws mpi::AgreedError on every rank if not. Update
+  // checks before its first step, and after every update in debug builds. The replicas are equal
+  // by construction (same seed, same steps), so the parameters are never broadcast.
+  void CheckReplicasAgree() const;
   // Time-out bootstrapping for step `step`: r += gamma V(s_t) where time_outs is 1.
   void ProcessTimeOuts(int step, const uint8_t* time_outs);
   // V(s_T) of storage.last_observations, GAE returns and normalised advantages.
@@ -142,6 +147,7 @@ class Ppo {
   int first_local_env_ = 0, num_local_envs_ = 0;
   std::vector<float> exchange_;       // ExchangeRollout's buffer
   std::vector<int> shards_per_rank_;  // for mpi::OrderedSum
+  bool replicas_checked_ = false;
   ActorCritic model_;
   Adam optimizer_;
   RolloutStorage storage_;

@@ -1,6 +1,5 @@
 # mtac::stages: the pipeline's stage entry points (config in, artifact out) and play.
 add_library(mtac_stages STATIC
-  env_state_gather.cc
   evaluate_stage.cc
   merge_eval_stage.cc
   play_stage.cc

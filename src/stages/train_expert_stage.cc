@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/hdf5_bytes.h"
 #include "core/hdf5_file.h"
 #include "core/mpi_world.h"
 #include "core/provenance.h"
@@ -18,7 +19,6 @@
 #include "rl/training_session.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
-#include "stages/env_state_gather.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::stages {
@@ -121,7 +121,8 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
                   it.update.mean_kl, it.update.learning_rate, it.mean_action_std, it.steps_per_s);
     return std::string(line);
   };
-  GatheredEnvState gathered;  // data-parallel: every rank's block, on rank 0
+  // Data-parallel: every rank's block of the environment state, on rank 0 (docs/cluster.md).
+  std::vector<std::string> gathered;
   steps.save = [&](h5::Writer& w, bool complete) {
     WriteProvenance(w, TrainExpertHeader(config, config_yaml, complete, runner.iteration()));
     w.SetAttribute("/", "name", config.name);
@@ -130,15 +131,18 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
     w.SetAttribute("/", "action_size", static_cast<int64_t>(environment.action_size()));
     w.SetAttribute("/", "joint_names", model->config.joint_names);
     rl::WriteLearnerState(runner, w);
-    if (parallel.size > 1)
-      gathered.Write(w, "/env_state");
-    else
+    if (parallel.size > 1) {
+      const h5::OpenedBytes blocks(gathered);
+      env::LocomotionEnv::MergeBlockStates(blocks.readers(), "/env_state", w);
+    } else {
       environment.SaveState(w, "/env_state");
+    }
   };
   if (parallel.size > 1)
     steps.prepare_save = [&] {
       runner.ppo().ExchangeActionNoiseStreams();
-      gathered.Gather(environment, "/env_state");
+      gathered = mpi::GatherToRoot(
+          h5::FileBytes([&](h5::Writer& w) { environment.SaveState(w, "/env_state"); }));
     };
   const rl::TrainingOutcome outcome = session.Run(steps);
 

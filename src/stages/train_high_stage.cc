@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/hdf5_file.h"
+#include "core/mpi_world.h"
 #include "core/provenance.h"
 #include "hrl/high_level_trainer.h"
 #include "hrl/high_policy_file.h"
@@ -30,22 +31,31 @@ void CheckResumable(const h5::Reader& reader, const hrl::TrainHighConfig& config
 TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::string& config_yaml,
                               const TrainHighOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<h5::Reader> resume_from;
-  if (options.resume) {
-    resume_from = std::make_unique<h5::Reader>(h5::Reader::OpenArtifact(
-        options.out, hrl::kHighPolicySchema, hrl::kHighPolicySchemaVersion));
-    CheckResumable(*resume_from, config);
-  }
-  hrl::HighLevelTrainer trainer(config, options.num_threads);
-  rl::TrainingSession session(trainer.LogColumns(),
-                              {options.out, config.train.max_iterations, config.train.save_interval,
-                               options.stop, options.quiet},
-                              start);
-  if (resume_from) {
-    trainer.Load(*resume_from);
-    session.Resume(*resume_from, trainer.iteration());
-    resume_from.reset();
-  }
+  const rl::DataParallel& parallel = options.parallel;
+  std::unique_ptr<hrl::HighLevelTrainer> trainer_owner;
+  std::unique_ptr<rl::TrainingSession> session_owner;
+  // Everything that can fail on bad input is loaded before training starts, on every rank.
+  mpi::RunAgreed([&] {
+    std::unique_ptr<h5::Reader> resume_from;
+    if (options.resume) {
+      resume_from = std::make_unique<h5::Reader>(h5::Reader::OpenArtifact(
+          options.out, hrl::kHighPolicySchema, hrl::kHighPolicySchemaVersion));
+      CheckResumable(*resume_from, config);
+    }
+    trainer_owner = std::make_unique<hrl::HighLevelTrainer>(config, options.num_threads, parallel);
+    session_owner = std::make_unique<rl::TrainingSession>(
+        trainer_owner->LogColumns(),
+        rl::TrainingSessionOptions{options.out, config.train.max_iterations,
+                                   config.train.save_interval, options.stop,
+                                   options.quiet || parallel.rank != 0, parallel.rank == 0},
+        start);
+    if (resume_from) {
+      trainer_owner->Load(*resume_from);
+      session_owner->Resume(*resume_from, trainer_owner->iteration());
+    }
+  });
+  hrl::HighLevelTrainer& trainer = *trainer_owner;
+  rl::TrainingSession& session = *session_owner;
   const auto column = [&](const std::string& name) { return session.column(name); };
   const auto expert_shares = [&](const std::vector<double>& row) {
     std::vector<double> shares;
@@ -89,6 +99,7 @@ TrainHighSummary RunTrainHigh(const hrl::TrainHighConfig& config, const std::str
     w.SetAttribute("/", "expert_names", trainer.experts().names);
     trainer.Save(w);
   };
+  if (parallel.size > 1) steps.prepare_save = [&] { trainer.GatherState(); };
   const rl::TrainingOutcome outcome = session.Run(steps);
 
   TrainHighSummary summary;

@@ -12,6 +12,7 @@
 #include "core/config_recipe.h"
 #include "core/provenance.h"
 #include "hrl/train_high_config.h"
+#include "rl/ppo.h"
 
 namespace mtac::rl {
 class RolloutStorage;
@@ -29,6 +30,8 @@ struct TrainHighOptions {
   // Sees each iteration's recorded decisions (rows k * num_robots + robot; rewards R_k with any
   // time-out bootstrap, dones, values V(s_k)) before returns are computed. For tests.
   std::function<void(const rl::RolloutStorage&)> on_rollout;
+  // Under mpirun (docs/cluster.md): this rank's place, as for train-expert.
+  rl::DataParallel parallel;
 };
 
 struct TrainHighSummary {

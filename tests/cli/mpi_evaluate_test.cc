@@ -1,7 +1,7 @@
 // `mpirun -np N mtac evaluate` (docs/cluster.md) through the real binary and OpenMPI's mpirun:
 // 2 and 3 ranks write the file one process writes (every dataset, the fingerprint), a failure
 // ends every rank with one error line and leaves nothing, and commands that do not divide their
-// work refuse to run under mpirun (train-expert: mpi_train_test.cc). Skipped when mtac was built
+// work refuse to run under mpirun (the trainings: mpi_train_test.cc). Skipped when mtac was built
 // without MPI. CI runs as root, which mpirun refuses unless told: the test tells it in its own
 // command lines only (cli_run.h).
 
@@ -97,8 +97,9 @@ TEST_CASE("under mpirun a failure is one error line on every rank's behalf, noth
   CHECK(lines == 1);
   CHECK(r.err.find("bad.yaml: seed: expected a non-negative integer") != std::string::npos);
   CHECK_FALSE(fs::exists(f.dir / "bad.h5"));
-  const auto t = f.Mpirun(2, "train-high --config high.yaml --profile smoke --quiet");
+  const auto t = f.Mpirun(2, "terrain --config terrain.yaml --out t2.h5");
   CHECK(t.exit_code != 0);
-  CHECK(t.err.find("only `mtac evaluate`, `mtac train-expert` and `mtac bench train` run under "
-                   "mpirun (got 'train-high')") != std::string::npos);
+  CHECK(t.err.find("only `mtac evaluate`, `mtac train-expert`, `mtac train-high` and `mtac bench "
+                   "train` run under mpirun (got 'terrain')") != std::string::npos);
+  CHECK_FALSE(fs::exists(f.dir / "t2.h5"));
 }

@@ -1,9 +1,9 @@
-// `mpirun -np N mtac train-expert` (docs/cluster.md, rl/ppo.h) through the real binary and
-// OpenMPI's mpirun: 2 and 3 ranks write the policy file and log one process writes with the same
-// shards (every dataset, compared by h5diff, an independent reader; only the timing columns of the
-// log differ; the same fingerprint and config), a checkpoint of 2 ranks resumes on 1 process and
-// one of 1 process on 3 ranks, and a failing or mismatched rank ends every rank with one error line
-// and leaves no file. Skipped when mtac was built without MPI.
+// `mpirun -np N mtac train-expert` and `train-high` (docs/cluster.md, rl/ppo.h) through the real
+// binary and OpenMPI's mpirun: 2 and 3 ranks write the policy file and log one process writes with
+// the same shards (every dataset, compared by h5diff, an independent reader; only the timing
+// columns of the log differ; the same fingerprint and config), a checkpoint of 2 ranks resumes on 1
+// process and one of 1 process on 3 ranks, and a failing or mismatched rank ends every rank with
+// one error line and leaves no file. Skipped when mtac was built without MPI.
 
 #include <catch2/catch.hpp>
 
@@ -134,6 +134,44 @@ TEST_CASE("a checkpoint of 2 ranks resumes on one process, and one of one proces
     f.MustMpirun(3, Folder::Train("b.h5", 6, " --resume"));
     CHECK(f.Differences("resumed.h5", "b.h5").empty());
     CHECK(f.Differences("whole.h5", "b.h5", /*with_log=*/false).empty());
+  }
+}
+
+TEST_CASE("mpirun train-high writes what one process writes and resumes on other rank counts",
+          "[cli][mpi]") {
+  if (!HaveMpi()) return;
+  Folder f;
+  mtac::testing::WriteText(f.dir / "b.yaml",
+                           "name: b\nenv: {terrain: {file: artifacts/terrain/t.h5}}\n");
+  f.MustRun(Folder::Train("artifacts/policies/a.h5", 2));
+  f.MustRun("train-expert --config b.yaml --profile smoke --quiet --threads 1 --set seed=7");
+  // 2 groups of 4 robots: with 3 shards the ranks hold robots [0, 2), [2, 5), [5, 8).
+  const auto high = [](const std::string& out, const std::string& more) {
+    return "train-high --quiet --config configs/high_level.yaml --profile smoke --threads 1 "
+           "--set 'experts=[artifacts/policies/a.h5, artifacts/policies/b.h5]' "
+           "--set 'episodes.terrain_files=[artifacts/terrain/t.h5, plane]' "
+           "--set ppo.num_work_shards=3 --out " +
+           out + more;
+  };
+  for (const std::string observation : {"paper", "paper_history"}) {
+    INFO("controller.observation: " << observation);
+    const std::string o = " --set controller.observation=" + observation;
+    f.MustRun(high("one.h5", o));
+    for (int ranks : {2, 3}) {
+      const std::string many = "ranks" + std::to_string(ranks) + ".h5";
+      f.MustMpirun(ranks, high(many, o));
+      INFO(ranks << " ranks");
+      CHECK(f.Differences("one.h5", many).empty());
+      f.CheckSameCsv("one_log.csv", "ranks" + std::to_string(ranks) + "_log.csv");
+    }
+    // Interrupted after iteration 1 on 3 ranks, resumed on one process, and the reverse.
+    const std::string first = o + " --set train.max_iterations=1", resume = o + " --resume";
+    f.MustMpirun(3, high("a.h5", first));
+    f.MustRun(high("a.h5", resume));
+    CHECK(f.Differences("one.h5", "a.h5").empty());
+    f.MustRun(high("b.h5", first));
+    f.MustMpirun(2, high("b.h5", resume));
+    CHECK(f.Differences("one.h5", "b.h5").empty());
   }
 }
 
