@@ -6,6 +6,7 @@
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "cli/training_under_mpi.h"
 #include "core/mpi_world.h"
 #include "core/output_lock.h"
 #include "policy/policy_file.h"
@@ -53,46 +54,6 @@ void PrintSummary(const policy::TrainExpertConfig& config, const stages::TrainEx
       s.final_terrain_level, s.final_lin_vel_error_mps, out.c_str());
 }
 
-// `mpirun -np N mtac train-expert ...` (docs/cluster.md): rank 0 locks --out and decides whether
-// to skip, resume or start; every rank trains its block of the robots (rl/ppo.h), rank 0 writes.
-// A setup error on any rank ends every rank with that one line; a failure in the middle of the
-// run, which the other ranks cannot learn of, ends them all through MPI_Abort.
-void RunTrainExpertUnderMpi(const TrainingCommandOptions& options) {
-  policy::TrainExpertConfig config;
-  std::string yaml;
-  stages::TrainExpertOptions run;
-  std::unique_ptr<OutputLock> lock;
-  const auto load = [&] {
-    ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
-    config =
-        config::Load<policy::TrainExpertConfig>(MakeLoadRequest(options.config, "train_expert"));
-    yaml = config::ToYaml(config);
-    run.out = TrainingOutput(options, config.name);
-    return yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
-           (options.force ? " force" : "");
-  };
-  const auto decide = [&](bool& resume) {
-    lock = std::make_unique<OutputLock>(run.out);
-    const bool train = DecideStart(options, config, yaml, run);
-    resume = run.resume;
-    return train;
-  };
-  if (!AgreeToTrainUnderMpi("train-expert", load, decide, run.resume)) return;
-  run.num_threads = options.threads;
-  run.quiet = options.quiet;
-  run.recipe = {options.config.profile, options.config.sets};
-  run.stop = InstallStopHandlers();
-  run.parallel = {mpi::Rank(), mpi::Size()};
-  stages::TrainExpertSummary s;
-  RunRankOrAbort([&] { s = stages::RunTrainExpert(config, yaml, run); });
-  if (mpi::Rank() != 0) {
-    if (s.interrupted) throw ExitStatus{130};
-    return;
-  }
-  PrintSummary(config, s, run.out, " on " + std::to_string(mpi::Size()) + " ranks");
-  ExitIfInterrupted("train-expert", s.interrupted);
-}
-
 }  // namespace
 
 void AddTrainExpertCommand(CLI::App& app) {
@@ -106,7 +67,12 @@ void AddTrainExpertCommand(CLI::App& app) {
       "change only iterations after the stored run's last)");
   command->callback([options] {
     if (mpi::Size() > 1) {
-      RunTrainExpertUnderMpi(*options);
+      RunTrainingUnderMpi<policy::TrainExpertConfig, stages::TrainExpertOptions>(
+          *options, "train-expert", "train_expert",
+          [&](const auto& config, const auto& yaml, auto& run) {
+            return DecideStart(*options, config, yaml, run);
+          },
+          stages::RunTrainExpert, PrintSummary);
       return;
     }
     const auto config =

@@ -6,6 +6,7 @@
 
 #include "cli/training_command.h"
 #include "cli/training_freshness.h"
+#include "cli/training_under_mpi.h"
 #include "core/mpi_world.h"
 #include "core/output_lock.h"
 #include "hrl/high_policy_file.h"
@@ -37,42 +38,6 @@ void PrintSummary(const hrl::TrainHighConfig& config, const stages::TrainHighSum
       s.final_mean_return, out.c_str());
 }
 
-// `mpirun -np N mtac train-high ...` (docs/cluster.md): as train-expert under mpirun.
-void RunTrainHighUnderMpi(const TrainingCommandOptions& options) {
-  hrl::TrainHighConfig config;
-  std::string yaml;
-  stages::TrainHighOptions run;
-  std::unique_ptr<OutputLock> lock;
-  const auto load = [&] {
-    ThrowUnless(!options.config.print_config, "--print-config: not under mpirun");
-    config = config::Load<hrl::TrainHighConfig>(MakeLoadRequest(options.config, "train_high"));
-    yaml = config::ToYaml(config);
-    run.out = TrainingOutput(options, config.name);
-    return yaml + "\n" + run.out.string() + (options.resume ? " resume" : "") +
-           (options.force ? " force" : "");
-  };
-  const auto decide = [&](bool& resume) {
-    lock = std::make_unique<OutputLock>(run.out);
-    const bool train = DecideStart(options, config, yaml, run);
-    resume = run.resume;
-    return train;
-  };
-  if (!AgreeToTrainUnderMpi("train-high", load, decide, run.resume)) return;
-  run.num_threads = options.threads;
-  run.quiet = options.quiet;
-  run.recipe = {options.config.profile, options.config.sets};
-  run.stop = InstallStopHandlers();
-  run.parallel = {mpi::Rank(), mpi::Size()};
-  stages::TrainHighSummary s;
-  RunRankOrAbort([&] { s = stages::RunTrainHigh(config, yaml, run); });
-  if (mpi::Rank() != 0) {
-    if (s.interrupted) throw ExitStatus{130};
-    return;
-  }
-  PrintSummary(config, s, run.out, " on " + std::to_string(mpi::Size()) + " ranks");
-  ExitIfInterrupted("train-high", s.interrupted);
-}
-
 }  // namespace
 
 void AddTrainHighCommand(CLI::App& app) {
@@ -85,7 +50,12 @@ void AddTrainHighCommand(CLI::App& app) {
                      "Continue training from --out (same config; train.* may change)");
   command->callback([options] {
     if (mpi::Size() > 1) {
-      RunTrainHighUnderMpi(*options);
+      RunTrainingUnderMpi<hrl::TrainHighConfig, stages::TrainHighOptions>(
+          *options, "train-high", "train_high",
+          [&](const auto& config, const auto& yaml, auto& run) {
+            return DecideStart(*options, config, yaml, run);
+          },
+          stages::RunTrainHigh, PrintSummary);
       return;
     }
     const auto config =
