@@ -9,6 +9,7 @@ add_library(mtac_hrl STATIC
   high_level_task.cc
   high_level_trainer.cc
   high_level_trainer_state.cc
+  high_level_trainer_statistics.cc
   load_policy_driver.cc
   mtac_controller.cc
   mtac_policy_driver.cc
