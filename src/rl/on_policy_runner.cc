@@ -55,13 +55,13 @@ void OnPolicyRunner::Collect() {
     laps = PhaseLaps(profile_);  // the environment timed its own step
   }
   ppo_.ExchangeRollout();
-  laps.Lap(Phase::kCollectionOther);
   // Episode statistics read the rewards before the time-out bootstrap adds to them.
   for (int t = 0; t < storage.num_steps(); ++t) {
     const int64_t row0 = static_cast<int64_t>(t) * num_envs;
     episode_stats_.Record(storage.rewards.data() + row0, storage.dones.data() + row0);
     ppo_.ProcessTimeOuts(t, storage.time_outs.data() + row0);
   }
+  laps.Lap(Phase::kCollectionOther);
 }
 
 IterationStats OnPolicyRunner::RunIteration() {
