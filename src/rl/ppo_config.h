@@ -34,7 +34,9 @@ struct PpoConfig {
   std::string activation = "elu";  // of the hidden layers: elu, relu, tanh or identity
   // Fixed work partition, part of the numerics (never the thread count): each minibatch and each
   // rollout batch is split into num_work_shards contiguous parts with one gradient buffer each,
-  // summed in shard order; a shard processes its rows in chunks of gradient_chunk_rows.
+  // summed in shard order; a shard processes its rows in chunks of gradient_chunk_rows. Under
+  // mpirun each rank computes a contiguous range of the shards (at least one), so the shard count
+  // bounds the ranks and the numbers do not depend on them (docs/cluster.md).
   int num_work_shards = 2;
   int gradient_chunk_rows = 1024;
   // Arithmetic of the update's matrix products (docs/rl.md, "Precision"): "fp32", or
