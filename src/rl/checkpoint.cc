@@ -90,6 +90,7 @@ h5::Reader OpenCheckpoint(const std::filesystem::path& path, const ActorCritic& 
 
 void WriteLearnerState(const OnPolicyRunner& runner, h5::Writer& writer) {
   WriteLearnerState(runner.ppo(), runner.iteration(), writer);
+  runner.episode_stats().Save(writer, "/progress/episodes");
 }
 
 void WriteLearnerState(const Ppo& ppo, int64_t iteration, h5::Writer& writer) {
@@ -129,7 +130,11 @@ void ReadLearnerState(const h5::Reader& reader, OnPolicyRunner& runner) {
   int64_t iteration = 0;
   ReadLearnerState(reader, runner.ppo(), iteration);
   runner.set_iteration(iteration);
-  runner.episode_stats().ResetRunning();
+  // Files before 2026-12-18 have no episode statistics: they restart from none.
+  if (reader.Has("/progress/episodes/running_return"))
+    runner.episode_stats().Load(reader, "/progress/episodes");
+  else
+    runner.episode_stats().ResetRunning();
 }
 
 void ReadLearnerState(const h5::Reader& reader, Ppo& ppo, int64_t& iteration_out) {

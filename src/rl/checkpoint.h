@@ -24,7 +24,8 @@ void SaveCheckpoint(const OnPolicyRunner& runner, const std::filesystem::path& p
                     ArtifactHeader header);
 
 // Restores the learning state saved by SaveCheckpoint into a runner built with the same network
-// shapes and num_work_shards. Running episode statistics restart from zero.
+// shapes and num_work_shards, and the episode statistics of the log (files before 2026-12-18 have
+// none: they restart from none).
 void LoadCheckpoint(const std::filesystem::path& path, OnPolicyRunner& runner);
 
 // The learner state of a checkpoint written into, or read from, a file of another schema (the

@@ -3,7 +3,10 @@
 // time-out bootstrapping) and kept for the last kWindow episodes, as rsl_rl's OnPolicyRunner.
 
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "core/hdf5_file.h"
 
 namespace mtac::rl {
 
@@ -28,6 +31,13 @@ class EpisodeStats {
   int window_size() const { return window_size_; }
   // Episodes completed since construction.
   int64_t num_completed() const { return num_completed_; }
+
+  // The running episodes and the window under `group` (GROUP/running_return, running_length,
+  // window_return, window_length in window order, oldest first; completed), so that a resumed
+  // run logs what the uninterrupted one logs. Load checks the sizes and changes nothing on a
+  // failure.
+  void Save(h5::Writer& writer, const std::string& group) const;
+  void Load(const h5::Reader& reader, const std::string& group);
 
  private:
   std::vector<double> returns_;

@@ -43,6 +43,7 @@ class OnPolicyRunner {
   const Ppo& ppo() const { return ppo_; }
   env::VecEnv& env() { return env_; }
   EpisodeStats& episode_stats() { return episode_stats_; }
+  const EpisodeStats& episode_stats() const { return episode_stats_; }
   // Times collection and learning phase by phase into `profile` (core/phase_profile.h) from now
   // on; the environment times its own step (LocomotionEnv::set_phase_profile). Null stops it.
   void set_phase_profile(PhaseProfile* profile);

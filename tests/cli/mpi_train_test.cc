@@ -51,10 +51,9 @@ struct Folder {
   // h5diff's verdict on two files: "" when every dataset is equal but the timing columns of the
   // log, else its report. The root's attributes (provenance, with the time of writing) are not
   // compared here.
-  std::string Differences(const std::string& a, const std::string& b, bool with_log = true) const {
+  std::string Differences(const std::string& a, const std::string& b) const {
     std::string excluded = " --exclude-attribute /";
     for (const char* c : kTimingColumns) excluded += std::string(" --exclude-path /log/") + c;
-    if (!with_log) excluded = " --exclude-attribute / --exclude-path /log";
     const auto r =
         mtac::testing::RunCaptured(dir.path(), "h5diff" + excluded + " " + a + " " + b, dir.path());
     return r.exit_code == 0 ? "" : r.out + r.err;
@@ -113,27 +112,23 @@ TEST_CASE("mpirun -np 2 and 3 train-expert writes what one process with the same
   CHECK(listed.out == "0\n");
 }
 
+// Resumed runs end where the uninterrupted one ends, log included (its episode window is in the
+// checkpoint since 2026-12-18).
 TEST_CASE("a checkpoint of 2 ranks resumes on one process, and one of one process on 3 ranks",
           "[cli][mpi]") {
   if (!HaveMpi()) return;
   Folder f;
   const std::string one_iteration = " --set train.max_iterations=1";
   f.MustRun(Folder::Train("whole.h5", 6));
-  // The reference: one process, interrupted after iteration 1 and resumed (a resumed run's
-  // episode window starts empty, rl/checkpoint.h, so its log differs from the whole run's there).
-  f.MustRun(Folder::Train("resumed.h5", 6, one_iteration));
-  f.MustRun(Folder::Train("resumed.h5", 6, " --resume"));
   SECTION("2 ranks, then 1 process") {
     f.MustMpirun(2, Folder::Train("a.h5", 6, one_iteration));
     f.MustRun(Folder::Train("a.h5", 6, " --resume"));
-    CHECK(f.Differences("resumed.h5", "a.h5").empty());
-    CHECK(f.Differences("whole.h5", "a.h5", /*with_log=*/false).empty());
+    CHECK(f.Differences("whole.h5", "a.h5").empty());
   }
   SECTION("1 process, then 3 ranks") {
     f.MustRun(Folder::Train("b.h5", 6, one_iteration));
     f.MustMpirun(3, Folder::Train("b.h5", 6, " --resume"));
-    CHECK(f.Differences("resumed.h5", "b.h5").empty());
-    CHECK(f.Differences("whole.h5", "b.h5", /*with_log=*/false).empty());
+    CHECK(f.Differences("whole.h5", "b.h5").empty());
   }
 }
 

@@ -167,5 +167,38 @@ TEST_CASE("Loading a mismatched, truncated or foreign checkpoint fails clearly",
   }
 }
 
+TEST_CASE("The episode statistics of the log continue across a checkpoint", "[checkpoint]") {
+  TempDir dir;
+  const fs::path path = dir.path / "episodes.h5";
+  // 3 environments; episodes of 2, 3 and 5 steps of reward 1 and 0.5, past the window's 100.
+  EpisodeStats a(3);
+  const auto step = [](EpisodeStats& s, int t) {
+    const float rewards[3] = {1.0f, 0.5f, 1.0f};
+    const uint8_t dones[3] = {uint8_t(t % 2 == 1), uint8_t(t % 3 == 2), uint8_t(t % 5 == 4)};
+    s.Record(rewards, dones);
+  };
+  for (int t = 0; t < 211; ++t) step(a, t);
+  REQUIRE(a.window_size() == EpisodeStats::kWindow);
+  {
+    h5::Writer w(path);
+    a.Save(w, "/progress/episodes");
+    w.Commit();
+  }
+  EpisodeStats b(3);
+  b.Load(h5::Reader(path), "/progress/episodes");
+  CHECK(b.mean_return() == a.mean_return());
+  CHECK(b.mean_length() == a.mean_length());
+  CHECK(b.num_completed() == a.num_completed());
+  for (int t = 211; t < 240; ++t) {  // the running episodes and the window's order carry on
+    step(a, t);
+    step(b, t);
+    REQUIRE(b.mean_return() == a.mean_return());
+    REQUIRE(b.mean_length() == a.mean_length());
+  }
+  EpisodeStats wrong(4);
+  CHECK_THROWS_WITH(wrong.Load(h5::Reader(path), "/progress/episodes"),
+                    Catch::Contains("running_return: expected 4 environments"));
+}
+
 }  // namespace
 }  // namespace mtac::rl
