@@ -3,6 +3,7 @@
 // one. Simulator data (generalized coordinates, PD targets, contact caches) is saved with it.
 
 #include <algorithm>
+#include <type_traits>
 
 #include "core/error.h"
 #include "core/hdf5_concatenate.h"
@@ -62,24 +63,20 @@ void GetMatrices(const h5::Reader& r, const std::string& name, const Block& b, F
   if (shapes.size() != static_cast<size_t>(b.total) * 2)
     throw Error(r.path().string() + ": " + name + "_shape: expected " + std::to_string(b.total) +
                 " robots");
+  // Every robot's matrix has the same type and so the same size limits.
+  using Matrix = std::remove_reference_t<decltype(get(0))>;
   size_t at = 0;
   for (int i = 0; i < b.first + b.count; ++i) {
     const int64_t rows = shapes[2 * i], cols = shapes[2 * i + 1];
-    const auto bad = [&](int64_t max_rows, int64_t max_cols) {
-      return rows < 0 || cols < 0 || rows > max_rows || cols > max_cols ||
-             at + rows * cols > values.size();
-    };
+    if (rows < 0 || cols < 0 || rows > Matrix::MaxRowsAtCompileTime ||
+        cols > Matrix::MaxColsAtCompileTime || at + rows * cols > values.size())
+      throw Error(r.path().string() + ": " + name + "_values: inconsistent with " + name +
+                  "_shape");
     if (i < b.first) {  // a robot of another block: skipped
-      if (bad(INT64_MAX, INT64_MAX))
-        throw Error(r.path().string() + ": " + name + "_values: inconsistent with " + name +
-                    "_shape");
       at += static_cast<size_t>(rows * cols);
       continue;
     }
     auto& m = get(i - b.first);
-    if (bad(m.MaxRowsAtCompileTime, m.MaxColsAtCompileTime))
-      throw Error(r.path().string() + ": " + name + "_values: inconsistent with " + name +
-                  "_shape");
     m.resize(rows, cols);
     for (int64_t a = 0; a < rows; ++a)
       for (int64_t c = 0; c < cols; ++c) m(a, c) = values[at++];
