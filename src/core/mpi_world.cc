@@ -66,13 +66,13 @@ std::vector<T> AllGatherTyped(const std::vector<T>& mine, MPI_Datatype type) {
                  MPI_COMM_WORLD);
   return all;
 }
-#endif
 
 // Elements [first, first + count) of slice `j` when `length` elements are cut into `n` slices.
 void Slice(int64_t length, int j, int n, int64_t& first, int64_t& count) {
   first = length * j / n;
   count = length * (j + 1) / n - first;
 }
+#endif
 
 }  // namespace
 
@@ -241,7 +241,9 @@ void OrderedSum(const std::vector<const float*>& local, const std::vector<int>& 
       for (int64_t k = 0; k < length; ++k) sum[k] += b[k];
     return;
   }
-#ifdef MTAC_HAVE_MPI
+#ifndef MTAC_HAVE_MPI
+  (void)num_local;
+#else
   const CommunicationTimer timer;
   const int n = g_size, me = g_rank;
   if (static_cast<int>(num_local.size()) != n || num_local[me] != static_cast<int>(local.size()))
