@@ -75,8 +75,6 @@ int RunTrainBench(const policy::TrainExpertConfig& config, const TrainBenchOptio
     if (config.env.terrain.file != "plane")
       terrain = std::make_shared<const terrain::TerrainMap>(
           terrain::ReadTerrainFile(config.env.terrain.file));
-    ThrowUnless(config.ppo.num_work_shards >= parallel.size,
-                "ppo.num_work_shards must be at least the number of ranks");
     env::RobotBlock block;
     rl::Ppo::LocalEnvs(config.ppo.num_work_shards, config.env.num_envs, parallel, block.first,
                        block.count);

@@ -3,7 +3,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
 
 #include "core/mpi_world.h"
 
@@ -48,14 +47,11 @@ bool AgreeToTrainUnderMpi(const std::string& stage, const std::function<std::str
     if (mpi::Rank() == 0) train = decide(resume);
   });
   // A rank launched with other arguments would silently train another batch.
-  const std::vector<uint64_t> ids =
-      mpi::AllGather(std::vector<uint64_t>{std::hash<std::string>{}(identity)});
-  for (size_t r = 1; r < ids.size(); ++r)
-    if (ids[r] != ids[0])
-      throw mpi::AgreedError("mpirun: rank " + std::to_string(r) +
-                             " was given another run than rank 0 (config, --set, --profile, "
-                             "--out, --resume or --force differ): every rank of " +
-                             stage + " must train the same run");
+  if (const int r = mpi::FirstRankDiffering(identity); r >= 0)
+    throw mpi::AgreedError("mpirun: rank " + std::to_string(r) +
+                           " was given another run than rank 0 (config, --set, --profile, "
+                           "--out, --resume or --force differ): every rank of " +
+                           stage + " must train the same run");
   resume = mpi::Broadcast(resume ? 1 : 0) != 0;
   return mpi::Broadcast(train) != 0;
 }

@@ -169,6 +169,25 @@ bool AnyTrue(bool value) {
   return value;
 }
 
+int FirstRankDiffering(const std::string& value) {
+#ifdef MTAC_HAVE_MPI
+  if (g_active) {
+    const CommunicationTimer timer;
+    int length = static_cast<int>(value.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string root = value;
+    root.resize(static_cast<size_t>(length));
+    MPI_Bcast(root.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+    int mine = root == value ? g_size : g_rank, first = g_size;
+    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return first == g_size ? -1 : first;
+  }
+#else
+  (void)value;
+#endif
+  return -1;
+}
+
 std::vector<double> AllGather(const std::vector<double>& mine) {
 #ifdef MTAC_HAVE_MPI
   return AllGatherTyped(mine, MPI_DOUBLE);

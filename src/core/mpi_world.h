@@ -41,6 +41,8 @@ void RunAgreed(const std::function<void()>& work);
 int Broadcast(int value, int root = 0);
 // Whether `value` is true on any rank. A collective.
 bool AnyTrue(bool value);
+// The lowest rank whose `value` differs from rank 0's, or -1 when all agree. A collective.
+int FirstRankDiffering(const std::string& value);
 
 // Every rank's `mine`, concatenated in rank order, on every rank (MPI_Allgatherv). Collectives.
 std::vector<double> AllGather(const std::vector<double>& mine);

@@ -56,10 +56,6 @@ HighLevelTrainer::HighLevelTrainer(const TrainHighConfig& config, int num_thread
   family_index.emplace(kOtherFamily, 0);
   // This rank's block of the whole batch (rl/ppo.h), cut by the groups.
   for (const Group& g : groups_) num_robots_ += g.num_envs;
-  ThrowUnless(config.ppo.num_work_shards >= parallel.size,
-              "ppo.num_work_shards = " + std::to_string(config.ppo.num_work_shards) +
-                  " is smaller than the " + std::to_string(parallel.size) +
-                  " ranks of this mpirun: each rank computes at least one shard");
   rl::Ppo::LocalEnvs(config.ppo.num_work_shards, num_robots_, parallel, first_robot_,
                      num_local_robots_);
   for (int group_offset = 0; Group & g : groups_) {

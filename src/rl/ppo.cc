@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/mpi_world.h"
 #include "core/phase_profile.h"
+#include "core/sha256.h"
 #include "rl/bf16_gemm.h"
 #include "rl/gae.h"
 #include "rl/gaussian.h"
@@ -21,6 +22,13 @@ ActorCriticShape MakeActorCriticShape(const PpoConfig& config, int observation_s
 }
 
 namespace {
+
+// Floats per environment in ExchangeRollout's buffer: T records of (observation, action, mean,
+// reward, value, log-probability, done, time-out), then the last observation.
+int64_t RolloutRecordFloats(const RolloutStorage& s) {
+  return static_cast<int64_t>(s.num_steps()) * (s.observation_size() + 2 * s.action_size() + 5) +
+         s.observation_size();
+}
 
 int ShardRows(const PpoConfig& config, int num_envs) {
   const int env_rows = (num_envs + config.num_work_shards - 1) / config.num_work_shards;
@@ -60,18 +68,19 @@ Ppo::Ppo(const PpoConfig& config, int num_envs, int observation_size, int action
     shards_.push_back(
         std::make_unique<PpoShard>(model_, rows, MakeRng(seed, "action_noise", s), bf16));
   permutation_.resize(static_cast<size_t>(minibatch) * config.num_mini_batches);
-  ThrowUnless(parallel.size >= 1 && parallel.rank >= 0 && parallel.rank < parallel.size,
-              "PPO: bad data-parallel rank");
-  ThrowUnless(config.num_work_shards >= parallel.size,
-              "ppo.num_work_shards = " + std::to_string(config.num_work_shards) +
-                  " is smaller than the " + std::to_string(parallel.size) +
-                  " ranks of this mpirun: each rank computes at least one shard");
   const int S = config.num_work_shards;
+  LocalEnvs(S, num_envs, parallel, first_local_env_, num_local_envs_);  // checks the ranks
   first_local_shard_ = S * parallel.rank / parallel.size;
   end_local_shard_ = S * (parallel.rank + 1) / parallel.size;
   for (int r = 0; r < parallel.size; ++r)
     shards_per_rank_.push_back(S * (r + 1) / parallel.size - S * r / parallel.size);
-  LocalEnvs(S, num_envs, parallel, first_local_env_, num_local_envs_);
+  for (int s = first_local_shard_; s < end_local_shard_; ++s)
+    local_gradients_.push_back(shards_[s]->gradient());
+  for (int r = 0; r < parallel.size; ++r) {
+    int first, count;
+    LocalEnvs(S, num_envs, {r, parallel.size}, first, count);
+    exchange_counts_.push_back(count * RolloutRecordFloats(storage_));
+  }
   ThrowUnless(num_local_envs_ > 0,
               "PPO: a rank without environments (env.num_envs = " + std::to_string(num_envs) +
                   " for " + std::to_string(parallel.size) + " ranks)");
@@ -85,6 +94,12 @@ void Ppo::ShardRange(int shard, int64_t total, int64_t& first, int64_t& count) c
 
 void Ppo::LocalEnvs(int num_work_shards, int num_envs, const DataParallel& parallel, int& first,
                     int& count) {
+  ThrowUnless(parallel.size >= 1 && parallel.rank >= 0 && parallel.rank < parallel.size,
+              "PPO: bad data-parallel rank");
+  ThrowUnless(num_work_shards >= parallel.size,
+              "ppo.num_work_shards = " + std::to_string(num_work_shards) + " is smaller than the " +
+                  std::to_string(parallel.size) +
+                  " ranks of this mpirun: each rank computes at least one shard");
   // The environments of shards [S r / N, S (r + 1) / N), shard s holding [E s / S, E (s + 1) / S).
   const int64_t S = num_work_shards, E = num_envs;
   const int64_t first_shard = S * parallel.rank / parallel.size;
@@ -104,26 +119,12 @@ void Ppo::Act(int step) {
   });
 }
 
-namespace {
-
-// Floats per transition in ExchangeRollout's records.
-int RecordWidth(const RolloutStorage& s) { return s.observation_size() + 2 * s.action_size() + 5; }
-
-}  // namespace
-
 void Ppo::ExchangeRollout() {
   if (parallel_.size == 1) return;
   RolloutStorage& s = storage_;
   const int T = s.num_steps(), E = s.num_envs();
   const int obs = s.observation_size(), act = s.action_size();
-  const int64_t per_env = static_cast<int64_t>(T) * RecordWidth(s) + obs;
-  // Rank r's part: its environments, each T records and then its last observation.
-  std::vector<int64_t> counts;
-  for (int r = 0; r < parallel_.size; ++r) {
-    int first, count;
-    LocalEnvs(config_.num_work_shards, E, {r, parallel_.size}, first, count);
-    counts.push_back(count * per_env);
-  }
+  const int64_t per_env = RolloutRecordFloats(s);
   exchange_.resize(static_cast<size_t>(E) * per_env);
   const auto pack = [&](int env, bool in) {  // in: storage -> buffer
     float* at = exchange_.data() + static_cast<size_t>(env) * per_env;
@@ -155,29 +156,22 @@ void Ppo::ExchangeRollout() {
     move(s.last_observations.data() + static_cast<size_t>(env) * obs, obs);
   };
   for (int i = 0; i < num_local_envs_; ++i) pack(first_local_env_ + i, true);
-  mpi::AllGatherInPlace(exchange_.data(), counts);
+  mpi::AllGatherInPlace(exchange_.data(), exchange_counts_);
   for (int env = 0; env < E; ++env)
     if (env < first_local_env_ || env >= first_local_env_ + num_local_envs_) pack(env, false);
 }
 
 void Ppo::CheckReplicasAgree() const {
   if (parallel_.size == 1) return;
-  // FNV-1a over the bytes of the learner's state.
-  uint64_t hash = 14695981039346656037ull;
-  const auto add = [&](const void* data, size_t bytes) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
-  };
-  add(model_.params(), sizeof(float) * model_.flat_size());
-  add(optimizer_.exp_avg(), sizeof(float) * optimizer_.size());
-  add(optimizer_.exp_avg_sq(), sizeof(float) * optimizer_.size());
-  add(&learning_rate_, sizeof(learning_rate_));
-  const std::vector<uint64_t> all = mpi::AllGather(std::vector<uint64_t>{hash});
-  for (size_t r = 1; r < all.size(); ++r)
-    if (all[r] != all[0])
-      throw mpi::AgreedError("data-parallel training: rank " + std::to_string(r) +
-                             "'s parameters or optimizer state differ from rank 0's (a bug, or "
-                             "ranks of different mtac builds)");
+  Sha256 hash;
+  hash.Update(model_.params(), sizeof(float) * model_.flat_size());
+  hash.Update(optimizer_.exp_avg(), sizeof(float) * optimizer_.size());
+  hash.Update(optimizer_.exp_avg_sq(), sizeof(float) * optimizer_.size());
+  hash.Update(&learning_rate_, sizeof(learning_rate_));
+  if (const int r = mpi::FirstRankDiffering(hash.HexDigest()); r >= 0)
+    throw mpi::AgreedError("data-parallel training: rank " + std::to_string(r) +
+                           "'s parameters or optimizer state differ from rank 0's (a bug, or "
+                           "ranks of different mtac builds)");
 }
 
 void Ppo::ExchangeActionNoiseStreams() {
@@ -239,14 +233,13 @@ LossSums Ppo::ReduceShardResults() {
   }
   // The same additions across ranks: gradients elementwise in shard order, loss sums in shard
   // order after an exchange.
-  std::vector<const float*> local;
-  std::vector<double> mine;
+  std::vector<double>& mine = loss_exchange_;
+  mine.clear();
   for (int s = first_local_shard_; s < end_local_shard_; ++s) {
-    local.push_back(shards_[s]->gradient());
     const LossSums& l = shards_[s]->loss_sums();
     mine.insert(mine.end(), {l.surrogate, l.value, l.kl});
   }
-  mpi::OrderedSum(local, shards_per_rank_, static_cast<int64_t>(gradient_.size()),
+  mpi::OrderedSum(local_gradients_, shards_per_rank_, static_cast<int64_t>(gradient_.size()),
                   gradient_.data());
   const std::vector<double> all = mpi::AllGather(mine);
   for (size_t at = 0; at < all.size(); at += 3) sums.Add({all[at], all[at + 1], all[at + 2]});

@@ -67,7 +67,8 @@ class Ppo {
       int num_threads, DataParallel parallel = {});
 
   // The environments rank parallel.rank collects when num_envs are split over the ranks by
-  // their shards: [first, first + count).
+  // their shards: [first, first + count). Throws mtac::Error when there are fewer shards than
+  // ranks (each rank computes at least one).
   static void LocalEnvs(int num_work_shards, int num_envs, const DataParallel& parallel, int& first,
                         int& count);
   // The environments whose collection this rank does: [first_local_env(), + num_local_envs()).
@@ -145,8 +146,11 @@ class Ppo {
   DataParallel parallel_;
   int first_local_shard_ = 0, end_local_shard_ = 0;  // the shards this rank computes
   int first_local_env_ = 0, num_local_envs_ = 0;
-  std::vector<float> exchange_;       // ExchangeRollout's buffer
-  std::vector<int> shards_per_rank_;  // for mpi::OrderedSum
+  std::vector<float> exchange_;                // ExchangeRollout's buffer
+  std::vector<int64_t> exchange_counts_;       // its floats from each rank
+  std::vector<int> shards_per_rank_;           // for mpi::OrderedSum
+  std::vector<const float*> local_gradients_;  // this rank's shard gradient buffers
+  std::vector<double> loss_exchange_;          // this rank's shard loss sums, per minibatch
   bool replicas_checked_ = false;
   ActorCritic model_;
   Adam optimizer_;

@@ -56,10 +56,6 @@ TrainExpertSummary RunTrainExpert(const policy::TrainExpertConfig& config,
       CheckResumable(*resume_from, config);
     }
     env::RobotBlock block;
-    ThrowUnless(config.ppo.num_work_shards >= parallel.size,
-                "ppo.num_work_shards = " + std::to_string(config.ppo.num_work_shards) +
-                    " is smaller than the " + std::to_string(parallel.size) +
-                    " ranks of this mpirun: each rank computes at least one shard");
     rl::Ppo::LocalEnvs(config.ppo.num_work_shards, config.env.num_envs, parallel, block.first,
                        block.count);
     environment_owner = std::make_unique<env::LocomotionEnv>(
