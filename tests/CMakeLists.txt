@@ -25,6 +25,14 @@ foreach(module core terrain sim mjsim env rl policy eval hrl deploy view report 
   endif()
 endforeach()
 
+# It includes Simbody's headers, which are not C++20 (src/sim/CMakeLists.txt).
+set_source_files_properties(sim/recorded_contact_test.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# GCC 12's false -Wmaybe-uninitialized inside the AVX-512 intrinsics of Eigen's dense products,
+# as for mtac_sim (src/sim/CMakeLists.txt).
+if(TARGET sim_tests)
+  target_compile_options(sim_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
+
 if(TARGET cli_tests)
   add_dependencies(cli_tests mtac)
   # mpirun for tests/cli/mpi_evaluate_test.cc and mpi_train_test.cc (skipped without MPI).

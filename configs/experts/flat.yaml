@@ -36,3 +36,10 @@ reward_schedule:
 only_positive_rewards_until_iteration: 2000
 # The committed policy ran 5250 iterations at the quick profile: `make flat` passes
 # --set train.max_iterations=5250 (profiles set the budget).
+# The committed policies were trained with capsules sampled as spheres and the LU contact solve:
+# pinned here so that they stay up to date (docs/simulation.md, "Contact method"). The retraining
+# on the new physics removes this pin, and with it trains on segment capsules and the Cholesky
+# solve.
+sim:
+  contact:
+    method: {capsules: sampled_spheres, implicit_solve: lu}

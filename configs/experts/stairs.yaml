@@ -9,3 +9,10 @@ env:
     curriculum: true
 ppo:
   init_noise_std: 0.3
+# The committed policies were trained with capsules sampled as spheres and the LU contact solve:
+# pinned here so that they stay up to date (docs/simulation.md, "Contact method"). The retraining
+# on the new physics removes this pin, and with it trains on segment capsules and the Cholesky
+# solve.
+sim:
+  contact:
+    method: {capsules: sampled_spheres, implicit_solve: lu}

@@ -27,3 +27,9 @@ contact:
   # (docs/simulation.md, "Terrain surface"); "bilinear" is the ablation.
   terrain_surface: trimesh
   trimesh_slope_threshold: 0.75
+  # Capsules collide as capsules ("sampled_spheres": spheres capsule_sample_spacing_m apart),
+  # and the implicit contact solve is the Cholesky form ("lu": the refactorising reference);
+  # docs/simulation.md, "Contact method".
+  method:
+    capsules: segment
+    implicit_solve: cholesky

@@ -59,7 +59,7 @@ terrain::Heightfield MakeTerrain(const std::string& kind) {
 }
 
 struct TimingResult {
-  std::string terrain, surface;
+  std::string terrain, contact_method;  // "capsule/cholesky", ..., or "mujoco"
   int threads = 1;
   double us_per_physics_step = 0.0;  // per robot, one core
   double us_per_control_step = 0.0;
@@ -112,7 +112,10 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   TimingResult r;
   r.terrain = kind;
-  r.surface = mujoco ? "mujoco" : model->config.contact.terrain_surface;
+  const sim::ContactMethodConfig& method = model->config.contact.method;
+  r.contact_method =
+      mujoco ? "mujoco"
+             : (method.capsules == "segment" ? "capsule/" : "spheres/") + method.implicit_solve;
   r.threads = batch.num_threads();
   const double robot_control_steps = static_cast<double>(steps) * options.num_robots;
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
@@ -213,19 +216,24 @@ int RunSimBench(const SimBenchOptions& options) {
                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   sim::SimConfig config;
   config.urdf = options.urdf;
-  auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
-  sim::SimConfig bilinear_config = config;
-  bilinear_config.contact.terrain_surface = "bilinear";
-  auto bilinear = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(bilinear_config));
+  // The default contact method (capsules as capsules, the Cholesky solve), capsules with the LU
+  // solve, and the legacy method (sampled spheres, LU), one right after the other on each
+  // terrain so that they compare under the same machine load; MuJoCo after them.
+  std::vector<std::shared_ptr<const sim::RobotModel>> models;
+  for (const auto& [capsules, solve] :
+       {std::pair{"segment", "cholesky"}, {"segment", "lu"}, {"sampled_spheres", "lu"}}) {
+    sim::SimConfig c = config;
+    c.contact.method.capsules = capsules;
+    c.contact.method.implicit_solve = solve;
+    models.push_back(std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(c)));
+  }
+  const auto& model = models.front();
   std::vector<TimingResult> timings;
-  // Each terrain with the default surface (trimesh) and, on bumpy and stairs, the bilinear one
-  // right after it, so that the two compare on the same machine load.
   for (const std::string kind : {"flat", "bumpy", "stairs"}) {
     const terrain::Heightfield field = MakeTerrain(kind);
-    for (const auto& m : {model, bilinear}) {
-      if (kind == "flat" && m == bilinear) continue;
+    for (const auto& m : models) {
       for (const bool mujoco : {false, true}) {
-        if (mujoco && (!options.mujoco || m == bilinear)) continue;
+        if (mujoco && (!options.mujoco || m != models.back())) continue;
         const TimingResult one = Time(m, field, kind, 1, options, mujoco);
         timings.push_back(one);
         if (all > 1) {
@@ -254,13 +262,13 @@ int RunSimBench(const SimBenchOptions& options) {
     for (size_t k = 0; k < timings.size(); ++k) {
       const auto& t = timings[k];
       std::printf(
-          "%s{\"terrain\": \"%s\", \"surface\": \"%s\", \"threads\": %d, "
+          "%s{\"terrain\": \"%s\", \"contact\": \"%s\", \"threads\": %d, "
           "\"us_per_physics_step\": %.2f, "
           "\"us_per_control_step\": %.1f, \"sim_s_per_wall_s\": %.1f, \"speedup\": %.2f, "
           "\"diverged\": %d, \"contact_work\": %s}",
-          k ? ", " : "", t.terrain.c_str(), t.surface.c_str(), t.threads, t.us_per_physics_step,
-          t.us_per_control_step, t.sim_s_per_wall_s, t.speedup, t.num_diverged,
-          ToJson(t.contact).c_str());
+          k ? ", " : "", t.terrain.c_str(), t.contact_method.c_str(), t.threads,
+          t.us_per_physics_step, t.us_per_control_step, t.sim_s_per_wall_s, t.speedup,
+          t.num_diverged, ToJson(t.contact).c_str());
     }
     std::printf("], \"kb_per_robot\": %.1f, \"accuracy\": [", kb_per_robot);
     for (size_t k = 0; k < accuracy.size(); ++k)
@@ -276,17 +284,17 @@ int RunSimBench(const SimBenchOptions& options) {
   std::printf(
       "sim bench: ANYmal C, %d robots, dt %.1f ms, decimation %d, %.1f s simulated per run\n",
       options.num_robots, 1e3 * config.dt_s, config.decimation, options.sim_seconds);
-  std::printf("%-7s %-8s %7s %16s %19s %14s %8s %9s\n", "terrain", "surface", "threads",
+  std::printf("%-7s %-16s %7s %16s %19s %14s %8s %9s\n", "terrain", "contact", "threads",
               "us/physics step", "us/20 ms ctrl step", "sim s/wall s", "speedup", "diverged");
   for (const auto& t : timings)
-    std::printf("%-7s %-8s %7d %16.2f %19.1f %14.1f %8.2f %9d\n", t.terrain.c_str(),
-                t.surface.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
+    std::printf("%-7s %-16s %7d %16.2f %19.1f %14.1f %8.2f %9d\n", t.terrain.c_str(),
+                t.contact_method.c_str(), t.threads, t.us_per_physics_step, t.us_per_control_step,
                 t.sim_s_per_wall_s, t.speedup, t.num_diverged);
   std::printf("(us per step: per robot on one core = wall time x threads / robot steps)\n");
   std::printf("contact work per physics step (single-thread runs):\n");
   for (const auto& t : timings)
-    if (t.threads == 1 && t.surface != "mujoco")
-      std::printf("  %-7s %-8s %s\n", t.terrain.c_str(), t.surface.c_str(),
+    if (t.threads == 1 && t.contact_method != "mujoco")
+      std::printf("  %-7s %-16s %s\n", t.terrain.c_str(), t.contact_method.c_str(),
                   ToText(t.contact).c_str());
   std::printf("peak resident memory per robot (1024 robots): %.1f kB\n", kb_per_robot);
   std::printf(

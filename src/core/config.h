@@ -196,6 +196,35 @@ class YamlReader {
   std::set<std::string> seen_;
 };
 
+// The value at which a Check::OmittedAtDefault() section is left out: what a file without it
+// means. That is T::Legacy() when the section defines one (a section whose default changed when
+// it was added: files from before it meant the legacy value), else its default T{}.
+template <class T>
+T OmittedValue() {
+  if constexpr (requires { T::Legacy(); }) {
+    return T::Legacy();
+  } else {
+    return T{};
+  }
+}
+
+// Sets every Check::OmittedAtDefault() section to OmittedValue(), recursively: the starting
+// point for reading a config stored inside an artifact, whose text leaves such sections out
+// exactly when they had that value.
+class OmittedValuePreset {
+ public:
+  template <class T>
+  void operator()(const char*, T& value, const Check& check = {}) {
+    if constexpr (Section<T> && detail::kComparable<T>) {
+      if (check.omitted_at_default()) {
+        value = OmittedValue<T>();
+        return;
+      }
+    }
+    if constexpr (Section<T>) value.Visit(*this);
+  }
+};
+
 // Emits a section as a YAML map, in field order.
 class YamlWriter {
  public:
@@ -205,7 +234,7 @@ class YamlWriter {
   void operator()(const char* key, const T& value, const Check& check = {}) {
     // A section's default is T{} (its in-class initializers); a scalar's is not known here.
     if constexpr (Section<T> && detail::kComparable<T>) {
-      if (check.omitted_at_default() && value == T{}) return;
+      if (check.omitted_at_default() && value == OmittedValue<T>()) return;
     } else {
       if (check.omitted_at_default())
         throw Error(std::string("config: ") + key +
@@ -298,10 +327,9 @@ T Load(const LoadRequest& request) {
   return value;
 }
 
-// Parses YAML text into a section (tests, and configs stored inside artifacts).
+namespace detail {
 template <Section T>
-T LoadFromText(const std::string& text, const std::string& source) {
-  T value{};
+T ReadText(T value, const std::string& text, const std::string& source) {
   YAML::Node node;
   try {
     node = YAML::Load(text);
@@ -314,6 +342,24 @@ T LoadFromText(const std::string& text, const std::string& source) {
     if (!problem.empty()) throw Error(source + ": " + problem);
   }
   return value;
+}
+}  // namespace detail
+
+// Parses YAML text into a section, from its defaults (tests, configs given as text).
+template <Section T>
+T LoadFromText(const std::string& text, const std::string& source) {
+  return detail::ReadText(T{}, text, source);
+}
+
+// Parses the config stored inside an artifact (ToYaml's text, possibly from an older mtac): a
+// Check::OmittedAtDefault() section it leaves out had its OmittedValue(), which for a section
+// with Legacy() is not the current default.
+template <Section T>
+T LoadStoredConfig(const std::string& text, const std::string& source) {
+  T value{};
+  OmittedValuePreset preset;
+  value.Visit(preset);
+  return detail::ReadText(std::move(value), text, source);
 }
 
 }  // namespace mtac::config

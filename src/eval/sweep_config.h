@@ -100,6 +100,20 @@ struct TrialConfig {
   // MuJoCo's terrain: the sample spacing of the height field window around each robot, sampled
   // from the collision surface (a riser becomes a ramp this wide; mjsim/mujoco_physics.h).
   double mujoco_hfield_spacing_m = 0.01;
+  // The contact method of the trials (sim/sim_params.h, ContactMethodConfig): "policy", each
+  // policy's own, or one value for all of them (the stall attribution of docs/findings.md). In
+  // MuJoCo, capsules are MuJoCo's own unless `capsules` is "sampled_spheres".
+  struct ContactMethodOverride {
+    std::string capsules = "policy";        // or "segment", "sampled_spheres"
+    std::string implicit_solve = "policy";  // or "cholesky", "lu"
+    bool operator==(const ContactMethodOverride&) const = default;
+    template <class V>
+    void Visit(V& v) {
+      v("capsules", capsules, Check::OneOf({"policy", "segment", "sampled_spheres"}));
+      v("implicit_solve", implicit_solve, Check::OneOf({"policy", "cholesky", "lu"}));
+    }
+  };
+  ContactMethodOverride contact_method;
   template <class V>
   void Visit(V& v) {
     v("time_budget_factor", time_budget_factor, Check::Positive());
@@ -113,6 +127,7 @@ struct TrialConfig {
     v("terrain_surface", terrain_surface, Check::OneOf({"policy", "trimesh", "bilinear"}));
     v("engine", engine, Check::OneOf({"simbody", "mujoco"}));
     v("mujoco_hfield_spacing_m", mujoco_hfield_spacing_m, Check::Range(0.001, 0.1));
+    v("contact_method", contact_method, Check::OmittedAtDefault());
   }
 };
 

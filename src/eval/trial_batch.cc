@@ -23,6 +23,10 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
   sim::SimConfig sim_config = low.sim;
   if (config.trial.terrain_surface != "policy")
     sim_config.contact.terrain_surface = config.trial.terrain_surface;
+  const auto& method = config.trial.contact_method;
+  if (method.capsules != "policy") sim_config.contact.method.capsules = method.capsules;
+  if (method.implicit_solve != "policy")
+    sim_config.contact.method.implicit_solve = method.implicit_solve;
   auto model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(sim_config));
 
   // Time limits.
@@ -43,6 +47,9 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
   if (config.trial.engine == "mujoco") {
     mjsim::MujocoPhysicsOptions mujoco;
     mujoco.spacing_m = config.trial.mujoco_hfield_spacing_m;
+    // MuJoCo collides true capsules unless the sweep asks for sampled spheres explicitly (a
+    // policy's own legacy method does not: the MuJoCo re-runs have always used capsules).
+    mujoco.sampled_spheres = method.capsules == "sampled_spheres";
     environment.UseExternalPhysics(std::make_unique<mjsim::MujocoPhysics>(
         model, environment.batch().surface(), environment.num_envs(), mujoco));
   }

@@ -16,7 +16,7 @@ LoadedHighPolicy LoadHighPolicy(const std::filesystem::path& path) {
       h5::Reader::OpenArtifact(path, kHighPolicySchema, kHighPolicySchemaVersion);
   LoadedHighPolicy policy;
   policy.path = path;
-  policy.config = config::LoadFromText<TrainHighConfig>(
+  policy.config = config::LoadStoredConfig<TrainHighConfig>(
       reader.GetStringAttribute("/", "config_yaml"), path.string() + ": config_yaml");
   RequireComplete(reader, "finish it first (the same train-high command resumes it)");
   std::vector<std::filesystem::path> paths;

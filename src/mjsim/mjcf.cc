@@ -42,10 +42,19 @@ void WriteBody(const sim::RobotModel& model, int b, const MjcfOptions& options,
   xml << indent << "  <inertial pos=\"" << Vec(m.p_BCm_B) << "\" mass=\"" << Num(m.mass_kg)
       << "\" fullinertia=\"" << Num(I(0, 0)) << " " << Num(I(1, 1)) << " " << Num(I(2, 2)) << " "
       << Num(I(0, 1)) << " " << Num(I(0, 2)) << " " << Num(I(1, 2)) << "\"/>\n";
-  for (const sim::CollisionShape& s : d.shapes) {
+  const std::string material =
+      " friction=\"" + Num(options.friction) + " 0.005 0.0001\" contype=\"1\" conaffinity=\"0\" ";
+  for (int index = 0; index < static_cast<int>(d.shapes.size()); ++index) {
+    const sim::CollisionShape& s = d.shapes[index];
     if (s.body != b) continue;
-    xml << indent << "  <geom " << Pose(s.X_BS) << " friction=\"" << Num(options.friction)
-        << " 0.005 0.0001\" contype=\"1\" conaffinity=\"0\" ";
+    if (options.sampled_spheres && s.kind == sim::CollisionShape::Kind::kCapsule) {
+      for (const sim::ContactPoint& p : model.contact_points)
+        if (p.shape == index)
+          xml << indent << "  <geom pos=\"" << Vec(p.p_BC_B) << "\"" << material
+              << "type=\"sphere\" size=\"" << Num(p.radius_m) << "\"/>\n";
+      continue;
+    }
+    xml << indent << "  <geom " << Pose(s.X_BS) << material;
     if (s.kind == sim::CollisionShape::Kind::kSphere)
       xml << "type=\"sphere\" size=\"" << Num(s.radius_m) << "\"/>\n";
     else

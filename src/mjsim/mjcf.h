@@ -23,6 +23,10 @@ struct MjcfOptions {
   double friction = 1.0;      // sliding friction of every geom (MuJoCo takes the larger of a pair)
   std::string terrain_xml;    // extra <worldbody> content (the terrain's geoms)
   std::string asset_xml;      // extra <asset> content (height fields)
+  // Capsules as the model's sampled spheres (its contact points of each capsule, which the model
+  // must have: contact.method.capsules "sampled_spheres") instead of MuJoCo's true capsules: the
+  // stall attribution's "MuJoCo with sampled spheres" (docs/findings.md).
+  bool sampled_spheres = false;
 };
 
 std::string MakeMjcf(const sim::RobotModel& model, const MjcfOptions& options = {});

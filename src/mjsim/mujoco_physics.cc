@@ -67,8 +67,14 @@ MujocoPhysics::MujocoPhysics(std::shared_ptr<const sim::RobotModel> robot,
                        static_cast<float>(z0_m_));
   const double friction = robot_->config.contact.friction;
   const MujocoTerrain t = MakeHeightFieldTerrain(flat, friction, "terrain", z0_m_, range_m_);
+  ThrowUnless(
+      !options_.sampled_spheres || robot_->config.contact.method.capsules == "sampled_spheres",
+      "MuJoCo engine: sampled spheres need a model with contact.method.capsules "
+      "sampled_spheres, got " +
+          robot_->config.contact.method.capsules);
   MjcfOptions mjcf;
   mjcf.friction = friction;
+  mjcf.sampled_spheres = options_.sampled_spheres;
   mjcf.asset_xml = t.asset_xml;
   mjcf.terrain_xml = t.worldbody_xml;
   template_ = BuildMujocoModel(*robot_, MakeMjcf(*robot_, mjcf), {t.data});

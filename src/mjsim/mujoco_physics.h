@@ -37,6 +37,9 @@ struct MujocoPhysicsOptions {
   double window_m = 4.0;     // side of the height field window
   double spacing_m = 0.01;   // its sample spacing (eval::TrialConfig::mujoco_hfield_spacing_m)
   double recentre_m = 0.75;  // base offset from the window centre (either axis) that moves it
+  // The robot's capsules as its model's sampled spheres (MjcfOptions::sampled_spheres; the model
+  // must have contact.method.capsules "sampled_spheres"), instead of MuJoCo's capsules.
+  bool sampled_spheres = false;
 };
 
 class MujocoPhysics : public sim::ExternalPhysics {

@@ -18,7 +18,7 @@ LoadedPolicy LoadPolicy(const std::filesystem::path& path) {
   policy.path = path;
   const std::string config_yaml = reader.GetStringAttribute("/", "config_yaml");
   policy.config =
-      config::LoadFromText<TrainExpertConfig>(config_yaml, path.string() + ": config_yaml");
+      config::LoadStoredConfig<TrainExpertConfig>(config_yaml, path.string() + ": config_yaml");
   // A policy trained before contact.terrain_surface existed knew only the bilinear surface: it is
   // played and evaluated there (docs/simulation.md, "Terrain surface").
   const YAML::Node root = YAML::Load(config_yaml);

@@ -38,7 +38,7 @@ std::string ContinuationProblem(const TrainExpertConfig& stored, const TrainExpe
 
 std::string ResumeProblem(const h5::Reader& reader, const TrainExpertConfig& config) {
   const std::string stored_yaml = reader.GetStringAttribute("/", "config_yaml");
-  const TrainExpertConfig stored = config::LoadFromText<TrainExpertConfig>(
+  const TrainExpertConfig stored = config::LoadStoredConfig<TrainExpertConfig>(
       stored_yaml, reader.path().string() + ": config_yaml");
   // The file must be current for its own config: same stage and schema versions, same inputs.
   const FreshnessCheck own =

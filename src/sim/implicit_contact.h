@@ -12,6 +12,13 @@
 // opposes the slip and adds no energy. After each solve, points that pull (F_n < 0) leave, sticking
 // points outside the cone slip, slopes are refreshed, and the system is solved again; finally
 // |F_t| <= mu F_n is enforced.
+//
+// Two solvers of that same law: SolveImplicitContact, the reference ("lu"), assembles the 3m x 3m
+// system and refactorises it with a pivoted LU in every round; SolveImplicitContactCholesky
+// symmetrises it: with S_i = sqrt(c) n n^T + sqrt(D_i) (I - n n^T) (S S = C),
+// F = S (I + dt S A S)^-1 g, g_i = (k pen_i / sqrt(c)) n_i - S_i v_free_i, and I + dt S A S is
+// symmetric positive definite, so each round is a Cholesky factorisation of the active points
+// only.
 
 #include "sim/robot_data.h"
 #include "sim/sim_params.h"
@@ -32,6 +39,15 @@ struct ContactProblem {
 // No heap allocation.
 int SolveImplicitContact(const ContactProblem& problem, const ContactConfig& contact,
                          double friction, double dt_s, ContactVector& F);
+
+// The same law and active-set rules as SolveImplicitContact, each round a Cholesky (LLT)
+// factorisation of I + dt S A S over the active points only (A symmetrised; solved in each point's
+// contact frame, where S_i is diagonal). It takes the reference's rounds and gives its forces up
+// to rounding (tests/sim/implicit_contact_test.cc: relative 1e-6 on random and recorded problems).
+// Falls back to SolveImplicitContact when damping_Ns_per_m <= 0 or a factorisation fails; the
+// returned count then includes the reference's solves. No heap allocation.
+int SolveImplicitContactCholesky(const ContactProblem& problem, const ContactConfig& contact,
+                                 double friction, double dt_s, ContactVector& F);
 
 // The explicit law with the same constants: F_i = k pen_i n_i - C_i v_i at the given velocities
 // (problem.v_free holds the step-start velocities; A is not used), then the Coulomb cap.

@@ -78,43 +78,61 @@ void StationJacobian(const RobotModel& model, const StepScratch& s, int b, const
     J.col(RobotModel::kUBase + j) = s.joint_axis_G[j].cross(p_G - s.joint_origin_G[j]);
 }
 
-// 3a. Finds the touches of all contact spheres (slots point * kMaxContactsPerSphere + k), deepest
-// first, and fills their geometry into the problem.
+// 3a. Finds the touches of all contact shapes (slots point * kMaxContactsPerSphere + k; a
+// capsule's touches in the slots of its end and segment points), keeps the deepest
+// kMaxContactPoints, deepest first, and fills their geometry into the problem.
 int FindTouchingPoints(const RobotModel& model, const TerrainSurface& surface, StepScratch& s,
                        RobotData& data) {
   std::array<double, kMaxContactPoints> depth{};
-  SphereContacts touch;
+  std::array<Vec3, kMaxContactPoints> centre_G{};
   int m = 0;
+  const auto keep = [&](int slot_id, const SurfaceContact& touch, const Vec3& c_G) {
+    const double pen = touch.penetration_m;
+    int slot;  // keep the deepest kMaxContactPoints, sorted by depth
+    if (m < kMaxContactPoints) {
+      slot = m++;
+    } else if (pen > depth[kMaxContactPoints - 1]) {
+      slot = kMaxContactPoints - 1;
+    } else {
+      return;
+    }
+    while (slot > 0 && depth[slot - 1] < pen) {
+      depth[slot] = depth[slot - 1];
+      centre_G[slot] = centre_G[slot - 1];
+      s.touching[slot] = s.touching[slot - 1];
+      s.problem.normal_G[slot] = s.problem.normal_G[slot - 1];
+      --slot;
+    }
+    depth[slot] = pen;
+    centre_G[slot] = c_G;
+    s.touching[slot] = slot_id;
+    s.problem.normal_G[slot] = touch.normal_G;
+  };
+  SphereContacts touch;
+  CapsuleContacts capsule;
   for (int c = 0; c < static_cast<int>(model.contact_points.size()); ++c) {
     const ContactPoint& cp = model.contact_points[c];
     const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B;
     if (cp.foot >= 0) data.p_GF_G[cp.foot] = p_G;
-    const int num_touches = surface.Touch(p_G, cp.radius_m, touch);
-    for (int k = 0; k < num_touches; ++k) {
-      const double pen = touch[k].penetration_m;
-      int slot;  // keep the deepest kMaxContactPoints, sorted by depth
-      if (m < kMaxContactPoints) {
-        slot = m++;
-      } else if (pen > depth[kMaxContactPoints - 1]) {
-        slot = kMaxContactPoints - 1;
-      } else {
-        continue;
+    if (cp.kind == ContactPoint::Kind::kCapsuleEnd) continue;  // its segment point finds them
+    if (cp.kind == ContactPoint::Kind::kCapsuleSegment) {
+      // Parts kEndA, kEndB, kInterior are points c - 2, c - 1, c (robot_model.h).
+      const int num = surface.TouchCapsule(p_G, s.X_GB[cp.body] * cp.p_BD_B, cp.radius_m, capsule);
+      std::array<int, 3> k_of_part{};
+      for (int k = 0; k < num; ++k) {
+        const CapsuleTouch& t = capsule[k];
+        const int point = c - 2 + t.part;
+        keep(point * kMaxContactsPerSphere + k_of_part[t.part]++, t.contact, t.centre_G);
       }
-      while (slot > 0 && depth[slot - 1] < pen) {
-        depth[slot] = depth[slot - 1];
-        s.touching[slot] = s.touching[slot - 1];
-        s.problem.normal_G[slot] = s.problem.normal_G[slot - 1];
-        --slot;
-      }
-      depth[slot] = pen;
-      s.touching[slot] = c * kMaxContactsPerSphere + k;
-      s.problem.normal_G[slot] = touch[k].normal_G;
+      continue;
     }
+    const int num_touches = surface.Touch(p_G, cp.radius_m, touch);
+    for (int k = 0; k < num_touches; ++k) keep(c * kMaxContactsPerSphere + k, touch[k], p_G);
   }
   for (int i = 0; i < m; ++i) {
     const ContactPoint& cp = model.contact_points[ContactPointOfSlot(s.touching[i])];
     s.problem.penetration_m[i] = depth[i];
-    const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B - cp.radius_m * s.problem.normal_G[i];
+    const Vec3 p_G = centre_G[i] - cp.radius_m * s.problem.normal_G[i];
     s.station_B[i] = s.X_GB[cp.body].inverse() * p_G;
   }
   return m;
@@ -213,7 +231,8 @@ void ApplyContact(const RobotModel& model, const TerrainSurface& surface, Simbod
   p.v_free.resize(3 * m);
   p.v_free.noalias() = s.J * s.u_free;
   if (implicit) {
-    const int64_t solves = SolveImplicitContact(p, model.config.contact, data.friction, dt, s.F);
+    const auto solve = model.cholesky_solve ? SolveImplicitContactCholesky : SolveImplicitContact;
+    const int64_t solves = solve(p, model.config.contact, data.friction, dt, s.F);
     s.work.solves += solves;
     s.work.solve_rows_cubed += solves * (3 * m) * (3 * m) * (3 * m);
   } else {

@@ -36,6 +36,37 @@ void PrintTree(const RobotModel& model, int body, int depth, std::ostream& out) 
     if (d.bodies[c].parent == body) PrintTree(model, static_cast<int>(c), depth + 1, out);
 }
 
+// Every collision shape as the simulator collides it (contact.method.capsules).
+void PrintCollisionShapes(const RobotModel& model, std::ostream& out) {
+  const auto& d = model.description;
+  out << "collision shapes as simulated (contact.method.capsules: "
+      << model.config.contact.method.capsules << "; " << model.contact_points.size()
+      << " contact points, " << kMaxContactsPerSphere << " touches each):\n";
+  for (size_t index = 0; index < d.shapes.size(); ++index) {
+    const CollisionShape& shape = d.shapes[index];
+    int samples = 0;
+    bool segment = false;
+    for (const ContactPoint& cp : model.contact_points) {
+      if (cp.shape != static_cast<int>(index)) continue;
+      samples += cp.kind == ContactPoint::Kind::kSphere ? 1 : 0;
+      segment |= cp.kind == ContactPoint::Kind::kCapsuleSegment;
+    }
+    out << "  " << shape.link_name << " (body " << d.bodies[shape.body].name << "): ";
+    if (shape.kind == CollisionShape::Kind::kSphere) {
+      out << Format("sphere, radius %.4f m", shape.radius_m, 0, 0);
+    } else if (segment) {
+      out << Format(
+          "capsule, radius %.4f m, length %.4f m between cap centres, collided as a "
+          "capsule",
+          shape.radius_m, shape.length_m, 0);
+    } else {
+      out << Format("capsule, radius %.4f m, length %.4f m, sampled as %.0f spheres",
+                    shape.radius_m, shape.length_m, samples);
+    }
+    out << (samples == 0 && !segment ? " (no contact)" : "") << "\n";
+  }
+}
+
 }  // namespace
 
 double CalcSoleDepth(const RobotModel& model, const std::vector<double>& joint_pos_rad) {
@@ -74,6 +105,7 @@ void PrintRobotInfo(const RobotModel& model, std::ostream& out) {
   }
   out << Format("standing height at the default pose: sole %.4f m below the base origin\n",
                 CalcSoleDepth(model, model.default_joint_pos_rad), 0, 0);
+  PrintCollisionShapes(model, out);
 }
 
 int RunRobotInfo(const std::filesystem::path& urdf, std::ostream& out) {

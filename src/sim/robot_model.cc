@@ -10,8 +10,8 @@ namespace mtac::sim {
 namespace {
 
 // Capsule of length L sampled as ceil(L / spacing) + 1 spheres from one cap centre to the other.
-void AddCapsulePoints(const CollisionShape& shape, double spacing_m,
-                      std::vector<ContactPoint>& out) {
+void AddCapsuleSamples(const CollisionShape& shape, int index, double spacing_m,
+                       std::vector<ContactPoint>& out) {
   const int n = std::max(2, static_cast<int>(std::ceil(shape.length_m / spacing_m - 1e-9)) + 1);
   for (int i = 0; i < n; ++i) {
     const double s = -0.5 * shape.length_m + shape.length_m * i / (n - 1);
@@ -19,8 +19,28 @@ void AddCapsulePoints(const CollisionShape& shape, double spacing_m,
     p.body = shape.body;
     p.p_BC_B = shape.X_BS * Vec3(0, 0, s);
     p.radius_m = shape.radius_m;
+    p.shape = index;
     out.push_back(p);
   }
+}
+
+// A capsule collided whole: its two end spheres, then its segment (robot_model.h).
+void AddCapsuleSegment(const CollisionShape& shape, int index, std::vector<ContactPoint>& out) {
+  ContactPoint p;
+  p.body = shape.body;
+  p.radius_m = shape.radius_m;
+  p.shape = index;
+  const Vec3 a = shape.X_BS * Vec3(0, 0, -0.5 * shape.length_m);
+  const Vec3 b = shape.X_BS * Vec3(0, 0, 0.5 * shape.length_m);
+  p.kind = ContactPoint::Kind::kCapsuleEnd;
+  p.p_BC_B = a;
+  out.push_back(p);
+  p.p_BC_B = b;
+  out.push_back(p);
+  p.kind = ContactPoint::Kind::kCapsuleSegment;
+  p.p_BC_B = a;
+  p.p_BD_B = b;
+  out.push_back(p);
 }
 
 }  // namespace
@@ -35,6 +55,7 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
     throw Error("sim: " + problem);
   model.num_joints = static_cast<int>(d.joints.size());
   model.implicit_contact = config.contact.solver == "implicit";
+  model.cholesky_solve = config.contact.method.implicit_solve == "cholesky";
   model.nq = RobotModel::kQBase + model.num_joints;
   model.nu = RobotModel::kUBase + model.num_joints;
   if (model.nu > 48) throw Error(src + ": at most 42 revolute joints are supported");
@@ -68,12 +89,18 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
     p.p_BC_B = d.shapes[found].X_BS.translation();
     p.radius_m = d.shapes[found].radius_m;
     p.foot = static_cast<int>(f);
+    p.shape = found;
     model.feet_point.push_back(static_cast<int>(model.contact_points.size()));
     model.contact_points.push_back(p);
   }
-  for (const auto& shape : d.shapes) {
-    if (shape.kind == CollisionShape::Kind::kCapsule) {
-      AddCapsulePoints(shape, config.contact.capsule_sample_spacing_m, model.contact_points);
+  const bool segments = config.contact.method.capsules == "segment";
+  for (size_t index = 0; index < d.shapes.size(); ++index) {
+    const CollisionShape& shape = d.shapes[index];
+    const int s = static_cast<int>(index);
+    if (shape.kind == CollisionShape::Kind::kCapsule && segments) {
+      AddCapsuleSegment(shape, s, model.contact_points);
+    } else if (shape.kind == CollisionShape::Kind::kCapsule) {
+      AddCapsuleSamples(shape, s, config.contact.capsule_sample_spacing_m, model.contact_points);
     } else {
       bool is_foot = false;
       for (const auto& link : config.foot_links) is_foot |= shape.link_name == link;
@@ -82,6 +109,7 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
       p.body = shape.body;
       p.p_BC_B = shape.X_BS.translation();
       p.radius_m = shape.radius_m;
+      p.shape = s;
       model.contact_points.push_back(p);
     }
   }

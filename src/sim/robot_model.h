@@ -15,12 +15,21 @@
 
 namespace mtac::sim {
 
-// A sphere that can touch the terrain: a foot sphere or one sample sphere of a capsule.
+// A shape that can touch the terrain (contact.method.capsules):
+//  - kSphere: a foot sphere, a sphere of the URDF, or one sample sphere of a capsule
+//    ("sampled_spheres");
+//  - a capsule ("segment") is three consecutive points: its two end spheres (kCapsuleEnd, whose
+//    touches the third point finds) and its segment (kCapsuleSegment, p_BC_B to p_BD_B), which
+//    TerrainSurface::TouchCapsule collides whole. Each point has kMaxContactsPerSphere slots.
 struct ContactPoint {
+  enum class Kind { kSphere, kCapsuleEnd, kCapsuleSegment };
   int body = 0;                // merged body index
-  Vec3 p_BC_B = Vec3::Zero();  // sphere centre in the body frame, m
+  Vec3 p_BC_B = Vec3::Zero();  // sphere centre (kCapsuleSegment: the first cap centre), m
   double radius_m = 0.0;
   int foot = -1;  // index into RobotModel::feet, -1 when not a foot
+  Kind kind = Kind::kSphere;
+  Vec3 p_BD_B = Vec3::Zero();  // kCapsuleSegment: the second cap centre, m
+  int shape = -1;              // index into RobotDescription::shapes
 };
 
 // A sphere touches the terrain at up to this many points at once (an inner stair corner: the tread
@@ -32,14 +41,16 @@ inline constexpr int ContactPointOfSlot(int slot) { return slot / kMaxContactsPe
 struct RobotModel {
   RobotDescription description;
   SimConfig config;
-  int num_joints = 0;                         // revolute joints (= num_dofs)
-  int nq = 0;                                 // 7 + num_joints
-  int nu = 0;                                 // 6 + num_joints
-  bool implicit_contact = true;               // config.contact.solver == "implicit"
+  int num_joints = 0;            // revolute joints (= num_dofs)
+  int nq = 0;                    // 7 + num_joints
+  int nu = 0;                    // 6 + num_joints
+  bool implicit_contact = true;  // config.contact.solver == "implicit"
+  // config.contact.method.implicit_solve == "cholesky": SolveImplicitContactCholesky.
+  bool cholesky_solve = true;
   std::vector<int> dof_joint;                 // DOF d -> joint index (body order)
   std::vector<double> default_joint_pos_rad;  // per joint (body order)
   std::vector<int> feet_point;                // foot f -> index into contact_points
-  std::vector<ContactPoint> contact_points;   // feet first, then capsule samples
+  std::vector<ContactPoint> contact_points;   // feet first, then the other shapes' points
   // For each body, the joint indices from the root down to the body's own joint (root: empty).
   std::vector<std::vector<int>> body_joint_chain;
 

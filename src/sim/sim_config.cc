@@ -9,6 +9,10 @@ std::string SimConfig::Validate() const {
            std::to_string(default_joint_pos_rad.size());
   if (contact.solver != "implicit" && contact.solver != "explicit")
     return "contact.solver: expected one of {implicit, explicit}, got " + contact.solver;
+  if (contact.method.capsules == "segment" && contact.terrain_surface != "trimesh")
+    return "contact.method.capsules: segment capsules collide with the trimesh surface only; "
+           "with contact.terrain_surface " +
+           contact.terrain_surface + " set contact.method.capsules: sampled_spheres";
   return "";
 }
 

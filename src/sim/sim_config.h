@@ -7,6 +7,12 @@
 namespace mtac::sim {
 
 template <class V>
+void ContactMethodConfig::Visit(V& v) {
+  v("capsules", capsules, config::Check::OneOf({"segment", "sampled_spheres"}));
+  v("implicit_solve", implicit_solve, config::Check::OneOf({"cholesky", "lu"}));
+}
+
+template <class V>
 void ContactConfig::Visit(V& v) {
   v("stiffness_N_per_m", stiffness_N_per_m, config::Check::Positive());
   v("damping_Ns_per_m", damping_Ns_per_m, config::Check::NonNegative());
@@ -19,6 +25,8 @@ void ContactConfig::Visit(V& v) {
   v("capsule_sample_spacing_m", capsule_sample_spacing_m, config::Check::Positive());
   v("terrain_surface", terrain_surface, config::Check::OneOf({"trimesh", "bilinear"}));
   v("trimesh_slope_threshold", trimesh_slope_threshold, config::Check::Positive());
+  // A newer section with new defaults: artifacts without it keep Legacy() (sampled spheres, LU).
+  v("method", method, config::Check::OmittedAtDefault());
 }
 
 template <class V>

@@ -11,6 +11,31 @@
 
 namespace mtac::sim {
 
+// How contact is computed (section contact.method, added with segment capsules and the Cholesky
+// solve). A config stored in an artifact made before it leaves the section out and means
+// Legacy(): capsules sampled as spheres, the refactorising LU solve (docs/simulation.md).
+struct ContactMethodConfig {
+  // "segment": every capsule collides as a capsule, closest points between its segment and the
+  // terrain, contacts along its whole length; "sampled_spheres": spheres at most
+  // contact.capsule_sample_spacing_m apart (mtac before true capsules).
+  std::string capsules = "segment";
+  // "cholesky": the symmetric positive definite form of the implicit solve, a Cholesky
+  // factorisation of the active points in each round; "lu": the same equations refactorised
+  // with a pivoted LU over all points in every round (implicit_contact.h).
+  std::string implicit_solve = "cholesky";
+  static ContactMethodConfig Legacy() {
+    ContactMethodConfig m;
+    m.capsules = "sampled_spheres";
+    m.implicit_solve = "lu";
+    return m;
+  }
+  bool operator==(const ContactMethodConfig& o) const {
+    return capsules == o.capsules && implicit_solve == o.implicit_solve;
+  }
+  template <class V>
+  void Visit(V& v);  // field list, defined in sim_config.h
+};
+
 // Compliant contact against the terrain (terrain_surface.h), solved implicitly
 // (implicit_contact.h).
 struct ContactConfig {
@@ -25,12 +50,14 @@ struct ContactConfig {
   int delassus_refresh_steps = 4;  // rebuild A = J M^-1 J^T every this many physics steps
   // ... and sooner once a joint or the base may have turned this far since (rate x age x dt).
   double delassus_max_rotation_rad = 0.1;
-  double capsule_sample_spacing_m = 0.1;  // capsules are sampled as spheres at most this far apart
+  // With method.capsules "sampled_spheres": capsules are sampled as spheres at most this far apart.
+  double capsule_sample_spacing_m = 0.1;
   // The surface the spheres touch (terrain_surface.h): "trimesh", the previous work's
   // slope-corrected triangle mesh with vertical risers, or "bilinear", the bilinear heightfield
   // under each sphere's centre (the ablation).
   std::string terrain_surface = "trimesh";
   double trimesh_slope_threshold = 0.75;  // legged_gym's slope_treshold: steeper jumps become walls
+  ContactMethodConfig method;
   template <class V>
   void Visit(V& v);  // field list, defined in sim_config.h
 };

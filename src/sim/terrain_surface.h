@@ -34,6 +34,17 @@ struct SurfaceContact {
 };
 using SphereContacts = std::array<SurfaceContact, kMaxContactsPerSphere>;
 
+// One touch of a capsule (TouchCapsule): the sphere of the capsule that touches (its centre on
+// the segment), which part of the capsule it belongs to, and the touch.
+struct CapsuleTouch {
+  enum Part { kEndA = 0, kEndB = 1, kInterior = 2 };
+  SurfaceContact contact;
+  Vec3 centre_G = Vec3::Zero();
+  int part = kEndA;
+};
+// Each part touches at most kMaxContactsPerSphere times.
+using CapsuleContacts = std::array<CapsuleTouch, 3 * kMaxContactsPerSphere>;
+
 class TerrainSurface {
  public:
   // `max_radius_m`: the largest sphere that will be queried.
@@ -44,6 +55,16 @@ class TerrainSurface {
   // returns how many (0 to kMaxContactsPerSphere) were written to `out`.
   int Touch(const Vec3& c_G, double radius_m, SphereContacts& out) const;
 
+  // Touches of the capsule of segment [a_G, b_G] and radius `radius_m` with the trimesh surface
+  // (docs/simulation.md, "Capsules"): the touches of its two end spheres, then the interior
+  // ones, where the distance from the segment's interior to the mesh has a local minimum (a riser
+  // nose or a ridge under the shank; the first or last point of a line contact), each as the
+  // deepest touch of the sphere centred there, ordered along the segment. An interior touch in
+  // the patch of one found before (normal within 30 degrees, surface point within one radius)
+  // adds no contact. The interior of a flat contact adds none: the ends carry it. Returns the
+  // number written to `out`, parts in order kEndA, kEndB, kInterior. Allocates nothing.
+  int TouchCapsule(const Vec3& a_G, const Vec3& b_G, double radius_m, CapsuleContacts& out) const;
+
   bool is_trimesh() const { return trimesh_; }
   const terrain::Heightfield& field() const { return *field_; }
   const terrain::CollisionMesh& mesh() const { return mesh_; }
@@ -51,6 +72,8 @@ class TerrainSurface {
  private:
   int TouchBilinear(const Vec3& c_G, double radius_m, SphereContacts& out) const;
   int TouchMesh(const Vec3& c_G, double radius_m, SphereContacts& out) const;
+  // The deepest touch of the sphere at c_G; penetration 0 when it touches nothing.
+  SurfaceContact DeepestTouch(const Vec3& c_G, double radius_m) const;
 
   const terrain::Heightfield* field_;
   bool trimesh_;

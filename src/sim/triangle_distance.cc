@@ -11,6 +11,41 @@ Vec3 ClosestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return a + std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) * ab;
 }
 
+SegmentClosest ClosestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2,
+                                       const Vec3& q2) {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-30;
+  SegmentClosest out;
+  if (a <= kTiny && e <= kTiny) {
+    out.c1 = p1, out.c2 = p2;
+    return out;
+  }
+  if (a <= kTiny) {
+    out.t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      out.s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      // Parallel (denom 0): any s; take 0 and let t follow.
+      out.s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      out.t = (b * out.s + f) / e;
+      if (out.t < 0.0) {
+        out.t = 0.0;
+        out.s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (out.t > 1.0) {
+        out.t = 1.0;
+        out.s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  out.c1 = p1 + out.s * d1;
+  out.c2 = p2 + out.t * d2;
+  return out;
+}
+
 TriangleClosest ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a;
   // Zero (or rounding-level) area: the closest point of the three edges.

@@ -95,7 +95,7 @@ int64_t RunMergeEval(const MergeEvalOptions& options) {
                       " has changed since the shards ran; evaluate them again");
   }
 
-  const auto config = config::LoadFromText<eval::SweepConfig>(
+  const auto config = config::LoadStoredConfig<eval::SweepConfig>(
       first.provenance.config_yaml, first.path.string() + " (config_yaml)");
   const SweepPlan plan = PlanSweep(config);
   ThrowUnless(static_cast<int64_t>(plan.specs.size()) == first.num_planned,

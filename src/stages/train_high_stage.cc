@@ -17,7 +17,7 @@ namespace mtac::stages {
 namespace {
 
 void CheckResumable(const h5::Reader& reader, const hrl::TrainHighConfig& config) {
-  hrl::TrainHighConfig stored = config::LoadFromText<hrl::TrainHighConfig>(
+  hrl::TrainHighConfig stored = config::LoadStoredConfig<hrl::TrainHighConfig>(
       reader.GetStringAttribute("/", "config_yaml"), reader.path().string() + ": config_yaml");
   stored.train = config.train;
   if (config::ToYaml(stored) != config::ToYaml(config))

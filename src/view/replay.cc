@@ -164,7 +164,7 @@ Replay ReadEvaluationReplay(const std::filesystem::path& evaluation, int64_t tri
   const std::string terrain_type = at("/trials/terrain_type");
   const int course_index = reader.ReadArray<int32_t>("/trials/course").data.at(trial);
 
-  const auto config = config::LoadFromText<eval::SweepConfig>(
+  const auto config = config::LoadStoredConfig<eval::SweepConfig>(
       reader.GetStringAttribute("/", "config_yaml"), file + ": config_yaml");
   const std::string policy_file = at("/trials/policy_file");
   const auto driver = hrl::LoadPolicyDriver(policy_file, 1);

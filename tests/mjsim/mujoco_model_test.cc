@@ -69,6 +69,44 @@ TEST_CASE("the MuJoCo robot has mtac's mass, centre of mass and joint order", "[
   }
 }
 
+TEST_CASE("with sampled spheres the MuJoCo robot's capsules are the model's sample spheres",
+          "[mjsim]") {
+  sim::SimConfig config;
+  config.urdf = std::string(MTAC_SOURCE_DIR) + "/configs/robots/anymal_c.urdf";
+  config.contact.method = sim::ContactMethodConfig::Legacy();
+  const auto robot = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(config));
+  MjcfOptions options;
+  const auto capsules_model = BuildMujocoModel(*robot, MakeMjcf(*robot, options));
+  const mjModel* capsules = capsules_model->get();
+  options.sampled_spheres = true;
+  const auto spheres_model = BuildMujocoModel(*robot, MakeMjcf(*robot, options));
+  const mjModel* spheres = spheres_model->get();
+  const auto count = [](const mjModel* m, int type) {
+    int n = 0;
+    for (int g = 0; g < m->ngeom; ++g) n += m->geom_type[g] == type;
+    return n;
+  };
+  int num_capsules = 0;
+  for (const sim::CollisionShape& shape : robot->description.shapes)
+    num_capsules += shape.kind == sim::CollisionShape::Kind::kCapsule;
+  // The feet and each capsule's samples (base 9, thigh 2, shank 3 per leg): 33 contact points.
+  CHECK(count(capsules, mjGEOM_CAPSULE) == num_capsules);
+  CHECK(count(capsules, mjGEOM_SPHERE) == 4);
+  CHECK(count(spheres, mjGEOM_CAPSULE) == 0);
+  CHECK(count(spheres, mjGEOM_SPHERE) == static_cast<int>(robot->contact_points.size()));
+  CHECK(robot->contact_points.size() == 33);
+  // Each sample sphere sits at its contact point in its body.
+  for (const sim::ContactPoint& p : robot->contact_points) {
+    double nearest = 1e9;
+    for (int g = 0; g < spheres->ngeom; ++g)
+      if (spheres->geom_type[g] == mjGEOM_SPHERE &&
+          std::abs(spheres->geom_size[3 * g] - p.radius_m) < 1e-12)
+        nearest = std::min(
+            nearest, (Eigen::Map<const sim::Vec3>(spheres->geom_pos + 3 * g) - p.p_BC_B).norm());
+    CHECK(nearest < 1e-9);
+  }
+}
+
 TEST_CASE("standing under PD, the MuJoCo robot settles within 5 mm of the Simbody height",
           "[mjsim]") {
   const auto robot = Anymal();

@@ -54,6 +54,7 @@ TEST_CASE("the contact solve and the thread pool allocate nothing", "[sim]") {
   const long before = g_allocations.load();
   for (int k = 0; k < 10; ++k) {
     SolveImplicitContact(p, contact, 0.8, 0.005, F);
+    SolveImplicitContactCholesky(p, contact, 0.8, 0.005, F);
     pool.ParallelFor(pool.num_threads(), job);
   }
   CHECK(g_allocations.load() - before == 0);
@@ -80,6 +81,28 @@ TEST_CASE("sphere queries of the trimesh surface allocate nothing", "[sim]") {
     }
   CHECK(g_allocations.load() - before == 0);
   CHECK(touches > 40000);
+}
+
+TEST_CASE("capsule queries of the trimesh surface allocate nothing", "[sim]") {
+  const auto field = test::MakeField(61, 61, 0.1, [](double x, double y) {
+    return 0.15 * std::floor(std::max(std::abs(x), std::abs(y)) / 0.3) +
+           0.03 * std::sin(7.0 * x) * std::cos(5.0 * y);
+  });
+  const TerrainSurface surface(field, ContactConfig{}, 0.1);
+  CapsuleContacts out;
+  int touches = 0;
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) {
+      const Vec3 a(-2.0 + 0.04 * i, -2.0 + 0.026 * j, 0.0);
+      const double h = terrain::HeightAt(field, a.x(), a.y());
+      const Vec3 axis(0.12 * std::cos(0.3 * j), 0.12 * std::sin(0.3 * j), 0.1 * std::sin(0.7 * i));
+      for (double dz : {-0.01, 0.01, 0.03})
+        touches += surface.TouchCapsule(Vec3(a.x(), a.y(), h + dz),
+                                        Vec3(a.x(), a.y(), h + dz) + axis, 0.0175, out);
+    }
+  CHECK(g_allocations.load() - before == 0);
+  CHECK(touches > 10000);
 }
 
 // Simbody's operators allocate internal temporaries (measured: realize none, the residual-force

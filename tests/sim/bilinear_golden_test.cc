@@ -15,6 +15,7 @@ namespace {
 TEST_CASE("the bilinear surface reproduces the previous contact bit for bit", "[sim][golden]") {
   SimConfig config;
   config.contact.terrain_surface = "bilinear";
+  config.contact.method = ContactMethodConfig::Legacy();  // the previous contact: spheres, LU
   CHECK(golden::TrajectoryHash(test::AnymalModel(config)) == 18289292227961923910ull);
 }
 

@@ -23,9 +23,11 @@ terrain::Heightfield Stairs() {
 
 // Runs 6 robots with per-robot random actions, frictions and masses; returns all q and u.
 // `inactive_at[i]` >= 0: robot i is made inactive before that step (never, when -1).
+// `config`: the contact method (default: capsules as capsules, the Cholesky solve).
 std::vector<double> Run(int threads, const terrain::Heightfield& field,
-                        const std::vector<int>& inactive_at = std::vector<int>(6, -1)) {
-  const auto model = test::AnymalModel();
+                        const std::vector<int>& inactive_at = std::vector<int>(6, -1),
+                        const SimConfig& config = {}) {
+  const auto model = test::AnymalModel(config);
   RobotBatch batch(model, &field, 6, threads);
   for (int i = 0; i < 6; ++i) {
     Rng rng = MakeRng(7, "sim-determinism", i);
@@ -56,11 +58,19 @@ std::vector<double> Run(int threads, const terrain::Heightfield& field,
 }
 
 TEST_CASE("1 and 2 threads give bit-identical trajectories", "[sim]") {
-  for (const auto& field : {Bumpy(), Stairs()}) {
-    const std::vector<double> one = Run(1, field), two = Run(2, field);
-    REQUIRE(one.size() == two.size());
-    for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
-    for (double v : one) REQUIRE(std::isfinite(v));
+  SimConfig legacy;
+  legacy.contact.method = ContactMethodConfig::Legacy();
+  for (const SimConfig& config : {SimConfig{}, legacy}) {
+    INFO("capsules " << config.contact.method.capsules << ", solve "
+                     << config.contact.method.implicit_solve);
+    for (const auto& field : {Bumpy(), Stairs()}) {
+      const std::vector<int> always(6, -1);
+      const std::vector<double> one = Run(1, field, always, config),
+                                two = Run(2, field, always, config);
+      REQUIRE(one.size() == two.size());
+      for (size_t k = 0; k < one.size(); ++k) REQUIRE(one[k] == two[k]);
+      for (double v : one) REQUIRE(std::isfinite(v));
+    }
   }
 }
 

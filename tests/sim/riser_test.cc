@@ -53,6 +53,7 @@ TEST_CASE("standing on a tread with the front feet 3 cm from a riser holds the h
   auto stand = [&](const std::string& surface, const terrain::Heightfield& field) {
     SimConfig config;
     config.contact.terrain_surface = surface;
+    if (surface == "bilinear") config.contact.method.capsules = "sampled_spheres";
     const auto model = test::AnymalModel(config);
     RobotBatch batch(model, &field, 1, 1);
     InitialState s;

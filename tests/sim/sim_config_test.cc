@@ -34,6 +34,43 @@ TEST_CASE("bad sim config values give one-line errors", "[sim]") {
                     Contains("default_joint_pos_rad: expected 12 values"));
 }
 
+TEST_CASE("contact.method: new default, legacy for stored configs without it, errors", "[sim]") {
+  // A config file without the section gets the defaults: capsules as capsules, Cholesky.
+  const auto fresh = config::LoadFromText<SimConfig>("dt_s: 0.005\n", "fresh.yaml");
+  CHECK(fresh.contact.method.capsules == "segment");
+  CHECK(fresh.contact.method.implicit_solve == "cholesky");
+  // A config stored in an artifact before the section existed meant the legacy method.
+  const auto stored = config::LoadStoredConfig<SimConfig>("dt_s: 0.005\n", "policy.h5:/config");
+  CHECK(stored.contact.method == ContactMethodConfig::Legacy());
+  CHECK(stored.contact.method.capsules == "sampled_spheres");
+  CHECK(stored.contact.method.implicit_solve == "lu");
+  // The legacy method is written as before (no key, so old fingerprints hold), the default is
+  // written out, and both read back as themselves.
+  const std::string legacy_yaml = config::ToYaml(stored);
+  CHECK(legacy_yaml.find("method") == std::string::npos);
+  CHECK(legacy_yaml == config::ToYaml(config::LoadStoredConfig<SimConfig>(legacy_yaml, "again")));
+  const std::string fresh_yaml = config::ToYaml(fresh);
+  CHECK(fresh_yaml.find("capsules: \"segment\"") != std::string::npos);
+  CHECK(config::LoadStoredConfig<SimConfig>(fresh_yaml, "stored").contact.method ==
+        fresh.contact.method);
+  // A stored config may still name the method explicitly.
+  CHECK(config::LoadStoredConfig<SimConfig>(
+            "contact:\n  method: {capsules: segment, implicit_solve: lu}\n", "s")
+            .contact.method.implicit_solve == "lu");
+  CHECK_THROWS_WITH(
+      config::LoadFromText<SimConfig>("contact:\n  method: {capsules: cylinders}\n", "s.yaml"),
+      Contains("s.yaml: contact.method.capsules"));
+  CHECK_THROWS_WITH(
+      config::LoadFromText<SimConfig>("contact:\n  method: {implicit_solve: qr}\n", "s.yaml"),
+      Contains("contact.method.implicit_solve"));
+  // Segment capsules need the trimesh surface.
+  SimConfig bilinear = fresh;
+  bilinear.contact.terrain_surface = "bilinear";
+  CHECK_THAT(bilinear.Validate(), Contains("contact.method.capsules"));
+  bilinear.contact.method.capsules = "sampled_spheres";
+  CHECK(bilinear.Validate().empty());
+}
+
 }  // namespace
 }  // namespace mtac::sim
 
