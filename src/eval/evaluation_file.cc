@@ -160,10 +160,14 @@ void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string
   }
   w.WriteArray(t + "rollout_offset", offsets);
   w.WriteArray(t + "rollout_length", lengths);
-  TrialRollout::WriteAll(w, "/rollouts", rollouts, model.num_dofs(), model.num_feet());
+  TrialRollout::WriteAll(w, "/rollouts", rollouts, model.num_dofs(), model.num_feet(),
+                         model.num_bodies());
   w.SetAttribute("/rollouts", "dt_s", control_dt_s * config.trial.rollout_stride_steps);
   w.SetAttribute("/rollouts", "joint_names", model.config.joint_names);
   w.SetAttribute("/rollouts", "foot_names", model.config.foot_links);
+  std::vector<std::string> body_names;
+  for (const auto& body : model.description.bodies) body_names.push_back(body.name);
+  w.SetAttribute("/rollouts", "body_names", body_names);
   w.SetAttribute("/rollouts", "terrain_family_names", family_names);
   w.SetAttribute("/rollouts", "expert_names", expert_names);
 }

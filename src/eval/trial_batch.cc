@@ -71,7 +71,8 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
     judges.emplace_back(eval::CourseLimits{c.start_m[0], c.finish_x_m, c.y_min_m, c.y_max_m},
                         limit_steps[j], dt_s, stuck);
     TrialResult& r = results[indices[j]];
-    r.rollout = std::make_unique<TrialRollout>(model->num_dofs(), model->num_feet());
+    r.rollout =
+        std::make_unique<TrialRollout>(model->num_dofs(), model->num_feet(), model->num_bodies());
     r.rollout->Reserve(limit_steps[j] / stride + 2);
   }
   environment.Reset();
@@ -82,6 +83,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
       actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
   std::vector<uint8_t> dones(n), time_outs(n);
   std::vector<double> joint_pos(nd), joint_target(nd);
+  std::vector<float> body_force(model->num_bodies());
   std::vector<double> sum_vx(n), sum_vy(n), sum_w(n), sum_v(n);
   std::vector<long> live_steps(n);
   std::vector<env::Command> applied(n);
@@ -139,6 +141,9 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
           s.joint_pos_rad = joint_pos.data();
           s.joint_target_rad = joint_target.data();
           s.foot_contact = environment.foot_contacts(j).data();
+          for (int b = 0; b < model->num_bodies(); ++b)
+            body_force[b] = static_cast<float>(d.body_contact_force_G[b].norm());
+          s.body_contact_force_N = body_force.data();
           s.active_expert = static_cast<int8_t>(driver.active_expert(j));
           const int tile = terrain::TileAt(*map, p.x(), p.y());
           if (tile >= 0) {

@@ -7,7 +7,7 @@
 namespace mtac::eval {
 
 template <class F>
-void TrialRollout::ForEachColumn(int num_dofs, int num_feet, F&& f) {
+void TrialRollout::ForEachColumn(int num_dofs, int num_feet, int num_bodies, F&& f) {
   f(&TrialRollout::t_s_, 1, "t_s");
   f(&TrialRollout::p_GB_G_, 3, "p_GB_G");
   f(&TrialRollout::rpy_GB_rad_, 3, "rpy_GB_rad");
@@ -17,6 +17,7 @@ void TrialRollout::ForEachColumn(int num_dofs, int num_feet, F&& f) {
   f(&TrialRollout::joint_pos_rad_, num_dofs, "joint_pos_rad");
   f(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
   f(&TrialRollout::foot_contact_, num_feet, "foot_contact");
+  f(&TrialRollout::body_contact_force_N_, num_bodies, "body_contact_force_N");
   f(&TrialRollout::active_expert_, 1, "active_expert");
   f(&TrialRollout::terrain_family_, 1, "terrain_family");
 }
@@ -27,6 +28,7 @@ void TrialRollout::Reserve(int64_t n) {
   joint_pos_rad_.reserve(num_dofs_ * n);
   joint_target_rad_.reserve(num_dofs_ * n);
   foot_contact_.reserve(num_feet_ * n);
+  body_contact_force_N_.reserve(num_bodies_ * n);
   active_expert_.reserve(n);
   terrain_family_.reserve(n);
 }
@@ -43,13 +45,15 @@ void TrialRollout::Append(const TrialSample& s) {
     joint_target_rad_.push_back(static_cast<float>(s.joint_target_rad[k]));
   }
   foot_contact_.insert(foot_contact_.end(), s.foot_contact, s.foot_contact + num_feet_);
+  body_contact_force_N_.insert(body_contact_force_N_.end(), s.body_contact_force_N,
+                               s.body_contact_force_N + num_bodies_);
   active_expert_.push_back(s.active_expert);
   terrain_family_.push_back(s.terrain_family);
 }
 
 void TrialRollout::WriteAll(h5::Writer& w, const std::string& g,
                             const std::vector<const TrialRollout*>& rollouts, int num_dofs,
-                            int num_feet) {
+                            int num_feet, int num_bodies) {
   hsize_t total = 0;
   for (const TrialRollout* r : rollouts) total += r->size();
   auto gather = [&](auto member, int width, const char* name) {
@@ -63,15 +67,15 @@ void TrialRollout::WriteAll(h5::Writer& w, const std::string& g,
     else
       w.WriteArray(g + "/" + name, all.data(), {total, static_cast<hsize_t>(width)});
   };
-  ForEachColumn(num_dofs, num_feet, gather);
+  ForEachColumn(num_dofs, num_feet, num_bodies, gather);
 }
 
 std::vector<std::unique_ptr<TrialRollout>> TrialRollout::ReadAll(
     const h5::Reader& r, const std::string& g, const std::vector<int64_t>& offsets,
-    const std::vector<int64_t>& lengths, int num_dofs, int num_feet) {
+    const std::vector<int64_t>& lengths, int num_dofs, int num_feet, int num_bodies) {
   std::vector<std::unique_ptr<TrialRollout>> out;
   for (size_t k = 0; k < offsets.size(); ++k)
-    out.push_back(std::make_unique<TrialRollout>(num_dofs, num_feet));
+    out.push_back(std::make_unique<TrialRollout>(num_dofs, num_feet, num_bodies));
   auto scatter = [&](auto member, int width, const char* name) {
     using T = typename std::remove_reference_t<decltype(out[0].get()->*member)>::value_type;
     // int8 datasets read back through int32 (HDF5 converts exactly).
@@ -88,7 +92,7 @@ std::vector<std::unique_ptr<TrialRollout>> TrialRollout::ReadAll(
       for (size_t i = begin; i < end; ++i) dst.push_back(static_cast<T>(a.data[i]));
     }
   };
-  ForEachColumn(num_dofs, num_feet, scatter);
+  ForEachColumn(num_dofs, num_feet, num_bodies, scatter);
   return out;
 }
 

@@ -123,7 +123,7 @@ int64_t RunMergeEval(const MergeEvalOptions& options) {
                     outcome.size() == m && offsets.size() == m && lengths.size() == m,
                 name + "/trials datasets do not have one row per plan_index entry");
     auto rollouts = eval::TrialRollout::ReadAll(r, "/rollouts", offsets, lengths, model.num_dofs(),
-                                                model.num_feet());
+                                                model.num_feet(), model.num_bodies());
     const auto column = [&](const char* dataset) {
       const auto v = r.ReadArray<double>(std::string("/trials/") + dataset).data;
       ThrowUnless(v.size() == m,

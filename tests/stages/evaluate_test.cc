@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/hdf5_file.h"
@@ -123,6 +124,14 @@ TEST_CASE("evaluate writes one row per trial and each trial's rollout", "[stages
   CHECK(static_cast<int64_t>(t.size()) == offset[15] + length[15]);
   CHECK(r.ReadArray<float>("/rollouts/joint_pos_rad").dims == std::vector<hsize_t>{t.size(), 12});
   CHECK(r.ReadArray<uint8_t>("/rollouts/foot_contact").dims == std::vector<hsize_t>{t.size(), 4});
+  // Non-foot contact per merged body (13 for ANYmal C), named; forces are magnitudes.
+  const auto body_force = r.ReadArray<float>("/rollouts/body_contact_force_N");
+  CHECK(body_force.dims == std::vector<hsize_t>{t.size(), 13});
+  CHECK(std::all_of(body_force.data.begin(), body_force.data.end(),
+                    [](float F) { return std::isfinite(F) && F >= 0.0f; }));
+  const auto body_names = r.GetStringsAttribute("/rollouts", "body_names");
+  CHECK(body_names.size() == 13);
+  CHECK(body_names[0] == "base");
   CHECK(r.ReadArray<int8_t>("/rollouts/active_expert").data[0] == -1);
   CHECK(r.GetDoubleAttribute("/rollouts", "dt_s") == Approx(0.06));
   // The first rollout sample is one step into the trial, at the course start.
@@ -250,8 +259,9 @@ TEST_CASE("evaluate in shards plus merge-eval equals one evaluate, and bad merge
     CHECK(a.ReadStrings(name) == b.ReadStrings(name));
   CHECK(a.ReadArray<int64_t>("/trials/rollout_offset").data ==
         b.ReadArray<int64_t>("/trials/rollout_offset").data);
-  for (const char* name : {"/rollouts/t_s", "/rollouts/p_GB_G", "/rollouts/joint_pos_rad",
-                           "/rollouts/joint_target_rad", "/rollouts/command"})
+  for (const char* name :
+       {"/rollouts/t_s", "/rollouts/p_GB_G", "/rollouts/joint_pos_rad",
+        "/rollouts/joint_target_rad", "/rollouts/command", "/rollouts/body_contact_force_N"})
     CHECK(a.ReadArray<float>(name).data == b.ReadArray<float>(name).data);
   CHECK(a.ReadArray<uint8_t>("/rollouts/foot_contact").data ==
         b.ReadArray<uint8_t>("/rollouts/foot_contact").data);
