@@ -83,7 +83,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
       actions(static_cast<size_t>(n) * environment.action_size()), rewards(n);
   std::vector<uint8_t> dones(n), time_outs(n);
   std::vector<double> joint_pos(nd), joint_target(nd);
-  std::vector<float> body_force(model->num_bodies());
+  std::vector<float> body_force(model->num_bodies()), foot_force(3 * model->num_feet());
   std::vector<double> sum_vx(n), sum_vy(n), sum_w(n), sum_v(n);
   std::vector<long> live_steps(n);
   std::vector<env::Command> applied(n);
@@ -144,6 +144,10 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
           for (int b = 0; b < model->num_bodies(); ++b)
             body_force[b] = static_cast<float>(d.body_contact_force_G[b].norm());
           s.body_contact_force_N = body_force.data();
+          for (int f = 0; f < model->num_feet(); ++f)
+            for (int a = 0; a < 3; ++a)
+              foot_force[3 * f + a] = static_cast<float>(d.foot_contact_force_G[f][a]);
+          s.foot_contact_force_G = foot_force.data();
           s.active_expert = static_cast<int8_t>(driver.active_expert(j));
           const int tile = terrain::TileAt(*map, p.x(), p.y());
           if (tile >= 0) {

@@ -18,6 +18,7 @@ void TrialRollout::ForEachColumn(int num_dofs, int num_feet, int num_bodies, F&&
   f(&TrialRollout::joint_target_rad_, num_dofs, "joint_target_rad");
   f(&TrialRollout::foot_contact_, num_feet, "foot_contact");
   f(&TrialRollout::body_contact_force_N_, num_bodies, "body_contact_force_N");
+  f(&TrialRollout::foot_contact_force_G_, 3 * num_feet, "foot_contact_force_G");
   f(&TrialRollout::active_expert_, 1, "active_expert");
   f(&TrialRollout::terrain_family_, 1, "terrain_family");
 }
@@ -29,6 +30,7 @@ void TrialRollout::Reserve(int64_t n) {
   joint_target_rad_.reserve(num_dofs_ * n);
   foot_contact_.reserve(num_feet_ * n);
   body_contact_force_N_.reserve(num_bodies_ * n);
+  foot_contact_force_G_.reserve(3 * num_feet_ * n);
   active_expert_.reserve(n);
   terrain_family_.reserve(n);
 }
@@ -47,6 +49,8 @@ void TrialRollout::Append(const TrialSample& s) {
   foot_contact_.insert(foot_contact_.end(), s.foot_contact, s.foot_contact + num_feet_);
   body_contact_force_N_.insert(body_contact_force_N_.end(), s.body_contact_force_N,
                                s.body_contact_force_N + num_bodies_);
+  foot_contact_force_G_.insert(foot_contact_force_G_.end(), s.foot_contact_force_G,
+                               s.foot_contact_force_G + 3 * num_feet_);
   active_expert_.push_back(s.active_expert);
   terrain_family_.push_back(s.terrain_family);
 }

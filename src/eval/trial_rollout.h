@@ -27,6 +27,7 @@ struct TrialSample {
   // (num_bodies) |F| of the contact on each merged body's non-foot shapes, N (RobotData::
   // body_contact_force_G)
   const float* body_contact_force_N = nullptr;
+  const float* foot_contact_force_G = nullptr;  // (num_feet x 3) N, world frame
   int8_t active_expert = -1;
   int8_t terrain_family = -1;
 };
@@ -56,7 +57,7 @@ class TrialRollout {
 
   int num_dofs_, num_feet_, num_bodies_;
   std::vector<float> t_s_, p_GB_G_, rpy_GB_rad_, v_GB_B_, w_GB_B_, command_, joint_pos_rad_,
-      joint_target_rad_, body_contact_force_N_;
+      joint_target_rad_, body_contact_force_N_, foot_contact_force_G_;
   std::vector<uint8_t> foot_contact_;
   std::vector<int8_t> active_expert_, terrain_family_;
 };

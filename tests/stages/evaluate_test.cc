@@ -129,6 +129,8 @@ TEST_CASE("evaluate writes one row per trial and each trial's rollout", "[stages
   CHECK(body_force.dims == std::vector<hsize_t>{t.size(), 13});
   CHECK(std::all_of(body_force.data.begin(), body_force.data.end(),
                     [](float F) { return std::isfinite(F) && F >= 0.0f; }));
+  CHECK(r.ReadArray<float>("/rollouts/foot_contact_force_G").dims ==
+        std::vector<hsize_t>{t.size(), 12});
   const auto body_names = r.GetStringsAttribute("/rollouts", "body_names");
   CHECK(body_names.size() == 13);
   CHECK(body_names[0] == "base");
