@@ -13,20 +13,8 @@ namespace {
 constexpr double kTread = 0.15f;  // the float height as stored
 constexpr double kShankRadius = 0.0175;
 
-// A 0.15 m step up at x = 1.0 (0.1 m cells; vertex 9 moves onto x = 1.0, as in
-// terrain_surface_test.cc).
-terrain::Heightfield Step() {
-  terrain::Heightfield f;
-  f.nx = f.ny = 21;
-  f.cell_size_m = 0.1;
-  f.height_m.assign(21 * 21, 0.0f);
-  for (int ix = 10; ix < 21; ++ix)
-    for (int iy = 0; iy < 21; ++iy) f.at(ix, iy) = 0.15f;
-  return f;
-}
-
 struct StepSurface {
-  terrain::Heightfield field = Step();
+  terrain::Heightfield field = test::StepField();
   TerrainSurface surface{field, ContactConfig{}, 0.1};
   CapsuleContacts out;
 };

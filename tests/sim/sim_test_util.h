@@ -24,6 +24,18 @@ inline terrain::Heightfield FlatField() {
   return MakeField(41, 41, 0.1, [](double, double) { return 0.0; });
 }
 
+// A 0.15 m step up at x = 1.0 on 21 x 21 vertices at 0.1 m: on the trimesh, vertex 9 (x = 0.9)
+// moves onto x = 1.0, so the riser is a vertical wall there.
+inline terrain::Heightfield StepField() {
+  terrain::Heightfield f;
+  f.nx = f.ny = 21;
+  f.cell_size_m = 0.1;
+  f.height_m.assign(21 * 21, 0.0f);
+  for (int ix = 10; ix < 21; ++ix)
+    for (int iy = 0; iy < 21; ++iy) f.at(ix, iy) = 0.15f;
+  return f;
+}
+
 inline std::shared_ptr<const RobotModel> AnymalModel(SimConfig config = {}) {
   config.urdf = SourcePath("configs/robots/anymal_c.urdf");
   return std::make_shared<const RobotModel>(LoadRobotModel(config));

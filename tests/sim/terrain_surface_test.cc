@@ -11,17 +11,6 @@
 namespace mtac::sim {
 namespace {
 
-// A 0.15 m step up at x = 1.0 (0.1 m cells): vertex 9 (x = 0.9) moves onto x = 1.0.
-terrain::Heightfield Step() {
-  terrain::Heightfield f;
-  f.nx = f.ny = 21;
-  f.cell_size_m = 0.1;
-  f.height_m.assign(21 * 21, 0.0f);
-  for (int ix = 10; ix < 21; ++ix)
-    for (int iy = 0; iy < 21; ++iy) f.at(ix, iy) = 0.15f;
-  return f;
-}
-
 ContactConfig Surface(const std::string& kind) {
   ContactConfig c;
   c.terrain_surface = kind;
@@ -32,7 +21,7 @@ constexpr double kTread = 0.15f;  // the float height as stored
 
 // The step field and its trimesh surface, shared by the geometry cases.
 struct StepSurface {
-  terrain::Heightfield field = Step();
+  terrain::Heightfield field = test::StepField();
   TerrainSurface surface{field, Surface("trimesh"), 0.1};
   SphereContacts out;
 };
