@@ -151,6 +151,17 @@ TEST_CASE("the MuJoCo engine refuses a terrain smaller than its window", "[mjsim
                     Catch::Contains("smaller than one") && Catch::Contains("window"));
 }
 
+TEST_CASE("the MuJoCo engine's sampled spheres need a model with sampled spheres", "[mjsim]") {
+  const auto robot = Anymal();  // the default method: capsules as capsules
+  const terrain::Heightfield field =
+      testing::MakeField(81, 81, 0.1, [](double, double) { return 0.0; });
+  sim::RobotBatch batch(robot, &field, 1, 1);
+  MujocoPhysicsOptions options;
+  options.sampled_spheres = true;
+  CHECK_THROWS_WITH(MujocoPhysics(robot, batch.surface(), 1, options),
+                    Catch::Contains("contact.method.capsules sampled_spheres, got segment"));
+}
+
 TEST_CASE("a MuJoCo batch gives the same trajectories for any thread count", "[mjsim]") {
   const auto robot = Anymal();
   const terrain::Heightfield steps =

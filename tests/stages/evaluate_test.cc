@@ -223,6 +223,40 @@ TEST_CASE("in MuJoCo, evaluate runs the same trials and records the engine in it
         a.GetStringAttribute("/", "config_yaml"));
 }
 
+TEST_CASE("trial.contact_method plays every policy with one contact method, in either engine",
+          "[stages][evaluate][mjsim]") {
+  Fixture f;  // its tiny policies train with the default method: capsules as capsules
+  auto sweep = f.OneCell(0.5);
+  EvaluateOptions o;
+  o.quiet = true;
+  const auto run = [&](const fs::path& out) {
+    o.out = out;
+    RunEvaluate(sweep, mtac::config::ToYaml(sweep), o);
+    return mtac::h5::Reader(out);
+  };
+  const auto own = run(f.dir / "own.h5");
+  sweep.trial.contact_method.capsules = "segment";  // what the policies have: the same trials
+  const auto segment = run(f.dir / "segment.h5");
+  CHECK(own.ReadArray<float>("/rollouts/joint_pos_rad").data ==
+        segment.ReadArray<float>("/rollouts/joint_pos_rad").data);
+  // The override is part of the evaluation's identity; the default writes nothing.
+  CHECK(own.GetStringAttribute("/", "config_yaml").find("contact_method") == std::string::npos);
+  CHECK(segment.GetStringAttribute("/", "config_yaml").find("contact_method") != std::string::npos);
+  // MuJoCo with sampled spheres needs a model with sampled spheres (MujocoPhysics refuses any
+  // other), so this runs only if the override reached the trials' model.
+  sweep.trial.engine = "mujoco";
+  sweep.trial.contact_method.capsules = "sampled_spheres";
+  const auto mujoco_spheres = run(f.dir / "mujoco_spheres.h5");
+  CHECK(mujoco_spheres.ReadStrings("/trials/course_name") ==
+        own.ReadStrings("/trials/course_name"));
+  for (double d : mujoco_spheres.ReadArray<double>("/trials/distance_m").data)
+    CHECK(std::isfinite(d));
+  // Bad values are one-line errors naming the key.
+  CHECK_THROWS_WITH(mtac::config::LoadFromText<mtac::eval::SweepConfig>(
+                        "trial: {contact_method: {capsules: boxes}}\n", "bad_sweep.yaml"),
+                    Catch::Matchers::Contains("bad_sweep.yaml: trial.contact_method.capsules"));
+}
+
 TEST_CASE("evaluate in shards plus merge-eval equals one evaluate, and bad merges are refused",
           "[stages][evaluate][shards]") {
   Fixture f;
