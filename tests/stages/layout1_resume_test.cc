@@ -27,8 +27,8 @@ using mtac::h5::Reader;
 
 template <class Config>
 Config StoredConfig(const fs::path& file) {
-  return mtac::config::LoadFromText<Config>(Reader(file).GetStringAttribute("/", "config_yaml"),
-                                            file.string());
+  return mtac::config::LoadStoredConfig<Config>(Reader(file).GetStringAttribute("/", "config_yaml"),
+                                                file.string());
 }
 
 void CheckSameFloats(const fs::path& a, const fs::path& b,
