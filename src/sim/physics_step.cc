@@ -78,6 +78,31 @@ void StationJacobian(const RobotModel& model, const StepScratch& s, int b, const
     J.col(RobotModel::kUBase + j) = s.joint_axis_G[j].cross(p_G - s.joint_origin_G[j]);
 }
 
+// The mass matrix M = sum over bodies of m Jv^T Jv + Jw^T I_G Jw, Jv the Jacobian of the body's
+// centre of mass and Jw of its angular velocity (in the coordinates u: w_GB_G, v_GB_G, joint
+// rates), with the masses and central inertias of `inst` (its added base mass included).
+void CalcMassMatrix(const RobotModel& model, const SimbodyInstance& inst, StepScratch& s) {
+  const SimTK::State& state = inst.state;
+  s.M.setZero(model.nu, model.nu);
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const SimTK::MobilizedBody& mb = inst.mobod[b];
+    const SimTK::MassProperties& mp = mb.getBodyMassProperties(state);
+    const Mat3& R = s.X_GB[b].linear();
+    const Vec3 c_G = s.X_GB[b] * FromSimTK(mp.getMassCenter());
+    StationJacobian(model, s, b, c_G, s.Jv);
+    s.Jw.setZero(3, model.nu);
+    s.Jw.leftCols<3>().setIdentity();
+    for (int j : model.body_joint_chain[b]) s.Jw.col(RobotModel::kUBase + j) = s.joint_axis_G[j];
+    const SimTK::Mat33 I = mp.calcCentralInertia().toMat33();
+    Mat3 I_B;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) I_B(i, k) = I(i, k);
+    const Mat3 I_G = R * I_B * R.transpose();
+    s.M.noalias() += mp.getMass() * s.Jv.transpose() * s.Jv;
+    s.M.noalias() += s.Jw.transpose() * I_G * s.Jw;
+  }
+}
+
 // 3a. Finds the touches of all contact shapes (slots point * kMaxContactsPerSphere + k; a
 // capsule's touches in the slots of its end and segment points), keeps the deepest
 // kMaxContactPoints, deepest first, and fills their geometry into the problem.
@@ -158,10 +183,18 @@ void RefreshDelassus(const RobotModel& model, SimbodyInstance& inst, StepScratch
     StationJacobian(model, s, cp.body, p_G, s.J.middleRows<3>(3 * i));
   }
   s.MinvJT.resize(model.nu, 3 * n);
-  for (int col = 0; col < 3 * n; ++col) {
-    for (int k = 0; k < model.nu; ++k) s.vec_in[k] = s.J(col, k);
-    inst.matter.multiplyByMInv(inst.state, s.vec_in, s.vec_out);
-    for (int k = 0; k < model.nu; ++k) s.MinvJT(k, col) = s.vec_out[k];
+  if (model.cholesky_solve) {
+    // One mass matrix and its Cholesky factor for all 3n columns.
+    CalcMassMatrix(model, inst, s);
+    s.M_llt.compute(s.M);
+    s.MinvJT = s.J.transpose();
+    s.M_llt.solveInPlace(s.MinvJT);
+  } else {
+    for (int col = 0; col < 3 * n; ++col) {
+      for (int k = 0; k < model.nu; ++k) s.vec_in[k] = s.J(col, k);
+      inst.matter.multiplyByMInv(inst.state, s.vec_in, s.vec_out);
+      for (int k = 0; k < model.nu; ++k) s.MinvJT(k, col) = s.vec_out[k];
+    }
   }
   data.delassus.resize(3 * n, 3 * n);
   data.delassus.noalias() = s.J * s.MinvJT;
@@ -280,6 +313,10 @@ StepScratch MakeStepScratch(const RobotModel& model) {
   s.J.resize(kMaxContactRows, nu);
   s.MinvJT.resize(nu, kMaxContactRows);
   s.u_free.resize(nu);
+  s.Jv.resize(3, nu);
+  s.Jw.resize(3, nu);
+  s.M.setIdentity(nu, nu);
+  s.M_llt.compute(s.M);
   return s;
 }
 

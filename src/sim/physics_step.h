@@ -5,14 +5,17 @@
 //     operator and O(n) M^-1;
 //  3. touching contact points (each sphere's touches of the terrain surface, terrain_surface.h):
 //     station Jacobian J from the body poses, the Delassus operator
-//     A = J M^-1 J^T and M^-1 J^T (cached, refreshed every contact.delassus_refresh_steps steps and
-//     at each new contact), the coupled implicit solve (implicit_contact.h), and
+//     A = J M^-1 J^T and M^-1 J^T (M^-1 J^T from a factorised mass matrix with the Cholesky method,
+//     by Simbody's M^-1 per column with the LU one; cached, refreshed every
+//     contact.delassus_refresh_steps steps and at each new contact), the coupled implicit solve
+//     (implicit_contact.h), and
 //     udot = udot_free + (M^-1 J^T) F;
 //  4. semi-implicit Euler: u += dt udot, q += dt N(q) u, base quaternion normalised.
 
 #include <vector>
 
 #include <Simbody.h>
+#include <Eigen/Cholesky>
 
 #include "sim/contact_work.h"
 #include "sim/implicit_contact.h"
@@ -32,7 +35,14 @@ struct StepScratch {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxCoordinates>
       J;  // (3m x nu)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxContactRows> MinvJT;
-  Eigen::VectorXd u_free;                           // (nu)
+  Eigen::VectorXd u_free;  // (nu)
+  // contact.method.implicit_solve "cholesky": M^-1 J^T of a Delassus refresh from the mass matrix
+  // (nu x nu) and its Cholesky factor, instead of one Simbody M^-1 solve per column.
+  using MassMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoordinates, kMaxCoordinates>;
+  MassMatrix M;
+  Eigen::LLT<MassMatrix> M_llt;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxCoordinates> Jv, Jw;  // (3 x nu) of a body
   std::array<int, kMaxContactPoints> touching{};    // contact slots (robot_model.h)
   std::array<Vec3, kMaxContactPoints> station_B{};  // contact points on bodies
   ContactProblem problem;

@@ -45,7 +45,8 @@ struct RobotModel {
   int nq = 0;                    // 7 + num_joints
   int nu = 0;                    // 6 + num_joints
   bool implicit_contact = true;  // config.contact.solver == "implicit"
-  // config.contact.method.implicit_solve == "cholesky": SolveImplicitContactCholesky.
+  // config.contact.method.implicit_solve == "cholesky": SolveImplicitContactCholesky, and M^-1 J^T
+  // from a factorised mass matrix (physics_step.cc).
   bool cholesky_solve = true;
   std::vector<int> dof_joint;                 // DOF d -> joint index (body order)
   std::vector<double> default_joint_pos_rad;  // per joint (body order)

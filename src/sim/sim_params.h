@@ -20,8 +20,9 @@ struct ContactMethodConfig {
   // contact.capsule_sample_spacing_m apart (mtac before true capsules).
   std::string capsules = "segment";
   // "cholesky": the symmetric positive definite form of the implicit solve, a Cholesky
-  // factorisation of the active points in each round; "lu": the same equations refactorised
-  // with a pivoted LU over all points in every round (implicit_contact.h).
+  // factorisation of the active points in each round, and the contact operator's M^-1 J^T from a
+  // factorised mass matrix; "lu": the same equations refactorised with a pivoted LU over all
+  // points in every round (implicit_contact.h), M^-1 J^T by one Simbody M^-1 solve per column.
   std::string implicit_solve = "cholesky";
   static ContactMethodConfig Legacy() {
     ContactMethodConfig m;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <string>
 
 #include "core/thread_pool.h"
 #include "sim/implicit_contact.h"
@@ -106,26 +107,33 @@ TEST_CASE("capsule queries of the trimesh surface allocate nothing", "[sim]") {
 }
 
 // Simbody's operators allocate internal temporaries (measured: realize none, the residual-force
-// operator 10, each multiplyByMInv 6; 34 per physics step with the Delassus refresh every 4th
-// step, docs/simulation.md); mtac's part of the step does not.
-// 34 per physics step, all of them Simbody's (the count of its operators above); any allocation
-// of mtac's in the step would change it.
-constexpr long kSimbodyAllocationsPer20Steps = 20 * 34;
+// operator 10, each multiplyByMInv 6); mtac's part of the step does not. Standing on four feet
+// with the Delassus refresh every 4th step: 34 per physics step with the LU method (M^-1 by
+// Simbody for the free acceleration and every operator column), 16 with the Cholesky method
+// (Simbody's M^-1 for the free acceleration only; the operator from mtac's factorised mass
+// matrix). Any allocation of mtac's in the step would change these counts.
+constexpr long kAllocationsPer20StepsLu = 20 * 34, kAllocationsPer20StepsCholesky = 20 * 16;
 
 TEST_CASE("stepping a batch allocates only inside Simbody, a fixed amount per step", "[sim]") {
-  const auto model = test::AnymalModel();
-  const auto field = test::FlatField();
-  RobotBatch batch(model, &field, 1, 1);
-  for (int k = 0; k < 50; ++k) batch.Step();  // standing: four feet in contact
-  long counts[2];
-  for (long& count : counts) {
-    const long before = g_allocations.load();
-    batch.StepPhysics(20);
-    count = g_allocations.load() - before;
+  for (const char* solve : {"cholesky", "lu"}) {
+    SimConfig config;
+    config.contact.method.implicit_solve = solve;
+    const auto model = test::AnymalModel(config);
+    const auto field = test::FlatField();
+    RobotBatch batch(model, &field, 1, 1);
+    for (int k = 0; k < 50; ++k) batch.Step();  // standing: four feet in contact
+    long counts[2];
+    for (long& count : counts) {
+      const long before = g_allocations.load();
+      batch.StepPhysics(20);
+      count = g_allocations.load() - before;
+    }
+    INFO("implicit_solve " << solve);
+    CHECK(counts[0] == counts[1]);  // no growth over time
+    WARN("heap allocations in 20 physics steps (inside Simbody), " << solve << ": " << counts[0]);
+    CHECK(counts[0] ==
+          (std::string(solve) == "lu" ? kAllocationsPer20StepsLu : kAllocationsPer20StepsCholesky));
   }
-  CHECK(counts[0] == counts[1]);  // no growth over time
-  WARN("heap allocations in 20 physics steps (inside Simbody): " << counts[0]);
-  CHECK(counts[0] == kSimbodyAllocationsPer20Steps);
 }
 
 }  // namespace

@@ -73,5 +73,49 @@ TEST_CASE("Cholesky contact solve: recorded problems of a robot on stairs give t
   CHECK(same_rounds >= problems * 99 / 100);
 }
 
+// The Cholesky method builds M^-1 J^T from mtac's own mass matrix (physics_step.cc,
+// CalcMassMatrix) and its Cholesky factor; the LU method from one Simbody M^-1 solve per column.
+// From the same states, at random poses and with an added base mass, the operators agree.
+TEST_CASE("the factorised mass matrix gives Simbody's M^-1 J^T and Delassus operator", "[sim]") {
+  SimConfig lu_config, cholesky_config;
+  lu_config.contact.method.implicit_solve = "lu";
+  cholesky_config.contact.method.implicit_solve = "cholesky";
+  const auto lu = test::AnymalModel(lu_config), cholesky = test::AnymalModel(cholesky_config);
+  const auto field = test::FlatField();
+  const TerrainSurface surface(field, lu->config.contact, MaxContactRadius(*lu));
+  double worst = 0.0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const double added_mass_kg = trial % 2 ? 3.0 : 0.0;
+    auto inst_lu = BuildSimbodyInstance(*lu, added_mass_kg);
+    auto inst_cholesky = BuildSimbodyInstance(*cholesky, added_mass_kg);
+    StepScratch s_lu = MakeStepScratch(*lu), s_cholesky = MakeStepScratch(*cholesky);
+    RobotData a = MakeRobotData(*lu), b = MakeRobotData(*cholesky);
+    a.added_base_mass_kg = b.added_base_mass_kg = added_mass_kg;
+    Rng rng = MakeRng(5, "mass-matrix-poses", trial);
+    InitialState st;
+    st.p_GB_G = Vec3(0, 0, 0.5);  // feet on or in the ground: contact at the first step
+    const double roll = rng.Uniform(-0.3, 0.3), pitch = rng.Uniform(-0.3, 0.3);
+    st.q_GB = Eigen::Quaterniond(Eigen::AngleAxisd(roll, Vec3::UnitX()) *
+                                 Eigen::AngleAxisd(pitch, Vec3::UnitY()));
+    st.joint_pos_rad = lu->default_joint_pos_rad;
+    for (double& q : st.joint_pos_rad) q += rng.Uniform(-0.4, 0.4);
+    SetInitialState(*lu, st, a);
+    SetInitialState(*cholesky, st, b);
+    StepRobot(*lu, surface, *inst_lu, s_lu, a);
+    StepRobot(*cholesky, surface, *inst_cholesky, s_cholesky, b);
+    REQUIRE(a.delassus_age == 1);  // both refreshed at this step (then aged by it)
+    REQUIRE(b.delassus_age == 1);
+    REQUIRE(a.minv_jt.cols() == b.minv_jt.cols());
+    REQUIRE(a.minv_jt.cols() > 0);
+    const double scale = a.minv_jt.cwiseAbs().maxCoeff();
+    worst = std::max(worst, (a.minv_jt - b.minv_jt).cwiseAbs().maxCoeff() / scale);
+    CHECK((a.minv_jt - b.minv_jt).cwiseAbs().maxCoeff() <= 1e-9 * scale);
+    CHECK((a.delassus - b.delassus).cwiseAbs().maxCoeff() <=
+          1e-9 * a.delassus.cwiseAbs().maxCoeff());
+  }
+  WARN("M^-1 J^T, factorised mass matrix against Simbody's M^-1: max relative difference "
+       << worst);
+}
+
 }  // namespace
 }  // namespace mtac::sim
