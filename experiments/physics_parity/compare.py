@@ -125,6 +125,7 @@ def main():
     old = [st for st, ph in zip(stats, physics) if ph == "old"]
     old_rows = [rows for (_, rows), ph in zip(data, physics) if ph == "old"]
     never = BUDGET + 1
+    bands = []
     for (name, rows), st, ph in zip(data, stats, physics):
         if ph != "new":
             continue
@@ -134,7 +135,8 @@ def main():
         lines.append(f"| {name} within the old spread | " + " | ".join(checks) + " |")
         band = ", ".join(f"{label} {100 * inside_band(old_rows, rows, column):.0f} %"
                          for column, label in CURVES)
-        lines += ["", f"{name}, inside the old seeds' band: {band}."]
+        bands += ["", f"{name}, inside the old seeds' band: {band}."]
+    lines += bands
     lines += ["", "![stairs](parity_stairs.png)", ""]
     plot(data)
     with open(os.path.join(HERE, "results.md"), "w") as f:
