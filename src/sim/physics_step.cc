@@ -137,9 +137,9 @@ int FindTouchingPoints(const RobotModel& model, const TerrainSurface& surface, S
   CapsuleContacts capsule;
   for (int c = 0; c < static_cast<int>(model.contact_points.size()); ++c) {
     const ContactPoint& cp = model.contact_points[c];
+    if (cp.kind == ContactPoint::Kind::kCapsuleEnd) continue;  // its segment point finds them
     const Vec3 p_G = s.X_GB[cp.body] * cp.p_BC_B;
     if (cp.foot >= 0) data.p_GF_G[cp.foot] = p_G;
-    if (cp.kind == ContactPoint::Kind::kCapsuleEnd) continue;  // its segment point finds them
     if (cp.kind == ContactPoint::Kind::kCapsuleSegment) {
       // Parts kEndA, kEndB, kInterior are points c - 2, c - 1, c (robot_model.h).
       const int num = surface.TouchCapsule(p_G, s.X_GB[cp.body] * cp.p_BD_B, cp.radius_m, capsule);
