@@ -21,6 +21,16 @@ def dump(path, dataset):
             for v in re.findall(r'"[^"]*"|[^,\s{}]+', body)]
 
 
+def trial_cells(path):
+    """Each trial's cell (policy label, terrain type, difficulty scale, speed), in file order."""
+    labels = dump(path, "/policies/label")
+    policy = [int(v) for v in dump(path, "/trials/policy")]
+    types = dump(path, "/trials/terrain_type")
+    scales = dump(path, "/trials/difficulty_scale")
+    speeds = dump(path, "/trials/velocity_mps")
+    return [(labels[p], types[i], scales[i], speeds[i]) for i, p in enumerate(policy)]
+
+
 def main(path):
     policy = [int(v) for v in dump(path, "/trials/policy")]
     names = dump(path, "/policies/label")

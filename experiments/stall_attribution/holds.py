@@ -17,7 +17,7 @@ import sys
 from collections import defaultdict
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "diagnosis"))
-from rollout_stats import dump  # noqa: E402
+from rollout_stats import dump, trial_cells  # noqa: E402
 
 
 def attribute(path, name):
@@ -29,10 +29,7 @@ def attribute(path, name):
 
 
 def main(path, per_cell=3):
-    labels = dump(path, "/policies/label")
-    policy = [int(v) for v in dump(path, "/trials/policy")]
-    types = dump(path, "/trials/terrain_type")
-    scales = dump(path, "/trials/difficulty_scale")
+    keys = trial_cells(path)
     outcomes = dump(path, "/trials/outcome")
     offsets = [int(v) for v in dump(path, "/trials/rollout_offset")]
     lengths = [int(v) for v in dump(path, "/trials/rollout_length")]
@@ -50,7 +47,7 @@ def main(path, per_cell=3):
           "bodies held (mean N) | v_x command | knee target - angle (rad) LF LH RF RH |")
     print("|---|---|---:|---:|---:|---|---|---:|---|")
     for i, outcome in enumerate(outcomes):
-        cell = (labels[policy[i]], types[i], scales[i])
+        cell = keys[i][:3]
         if outcome != "stuck" or lengths[i] < 2 or shown[cell] >= per_cell:
             continue
         shown[cell] += 1

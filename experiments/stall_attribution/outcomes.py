@@ -13,7 +13,7 @@ from collections import defaultdict
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "experiments", "diagnosis"))
-from rollout_stats import dump  # noqa: E402
+from rollout_stats import dump, trial_cells  # noqa: E402
 
 SETTINGS = ["simbody_spheres", "simbody_capsules", "mujoco_spheres", "mujoco_capsules"]
 SWEEPS = {"rows": "evaluation rows (terrain seed 7), paper-scale policies",
@@ -22,16 +22,11 @@ SWEEPS = {"rows": "evaluation rows (terrain seed 7), paper-scale policies",
 
 def cells(path):
     """{(policy label, type, scale, speed): (Counter of outcomes, mean distance m, n)}."""
-    labels = dump(path, "/policies/label")
-    policy = [int(v) for v in dump(path, "/trials/policy")]
-    types = dump(path, "/trials/terrain_type")
-    scales = dump(path, "/trials/difficulty_scale")
-    speeds = dump(path, "/trials/velocity_mps")
     outcomes = dump(path, "/trials/outcome")
     distance = dump(path, "/trials/distance_m")
     out = defaultdict(lambda: [defaultdict(int), 0.0, 0])
-    for i, p in enumerate(policy):
-        cell = out[(labels[p], types[i], scales[i], speeds[i])]
+    for i, key in enumerate(trial_cells(path)):
+        cell = out[key]
         cell[0][outcomes[i]] += 1
         cell[1] += distance[i]
         cell[2] += 1
