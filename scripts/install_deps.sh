@@ -17,6 +17,11 @@
 # names /usr/include/libqhull_r, which only libqhull-dev installs. OpenMPI (libopenmpi-dev,
 # openmpi-bin) runs `mpirun -np N mtac evaluate` (docs/cluster.md); without it mtac builds and
 # runs as one process.
+#
+# `scripts/install_deps.sh --actuator-export` also installs PyTorch (python3-torch, Debian's
+# 1.13.1), which only scripts/export_actuator_network.py needs: it reads legged_gym's TorchScript
+# actuator network once into the committed data/actuator_nets/ (docs/simulation.md, "Actuator").
+# Neither the build nor the tests need it.
 set -euo pipefail
 
 packages=(
@@ -40,6 +45,14 @@ packages=(
 # Node.js and npm fetch three.js (scripts/install_web_deps.sh); a machine that has them from
 # elsewhere (NodeSource) keeps its own.
 command -v npm >/dev/null || packages+=(nodejs npm)
+pins=()  # name=version for the packages installed at one exact version
+if [[ "${1:-}" == "--actuator-export" ]]; then
+  packages+=(python3-torch)
+  pins+=(python3-torch=1.13.1+dfsg-4)
+elif [[ $# -gt 0 ]]; then
+  echo "install_deps.sh: unknown argument '$1' (expected none or --actuator-export)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -60,5 +73,8 @@ fi
 echo "deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
+for pin in "${pins[@]}"; do
+  for i in "${!missing[@]}"; do [[ "${missing[$i]}" == "${pin%%=*}" ]] && missing[$i]=$pin; done
+done
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "deps: done"

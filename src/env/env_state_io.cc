@@ -174,6 +174,12 @@ void LocomotionEnv::SaveState(h5::Writer& w, const std::string& g) const {
           [&](int i, double* o) { Copy(batch_.data(i).u_initial, o); });
   PutRows(w, g + "/sim/joint_target_rad", n, nj,
           [&](int i, double* o) { Copy(batch_.data(i).joint_target_rad, o); });
+  if (model_->actuator_network) {  // the drives' LSTM states (absent with the PD)
+    PutRows(w, g + "/sim/actuator_state", n, nj * sim::ActuatorNetwork::kStateSize,
+            [&](int i, double* o) { Copy(batch_.data(i).actuator_state, o); });
+    PutRows(w, g + "/sim/joint_torque_Nm", n, nj,
+            [&](int i, double* o) { Copy(batch_.data(i).joint_torque_Nm, o); });
+  }
   const auto data = [&](int i) -> const sim::RobotData& { return batch_.data(i); };
   PutColumn<double>(w, g + "/sim/friction", n, [&](int i) { return data(i).friction; });
   PutColumn<double>(w, g + "/sim/added_base_mass_kg", n,
@@ -259,6 +265,12 @@ void LocomotionEnv::LoadState(const h5::Reader& r, const std::string& g) {
           [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).u_initial); });
   GetRows(r, g + "/sim/joint_target_rad", n, nj,
           [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).joint_target_rad); });
+  if (model_->actuator_network) {
+    GetRows(r, g + "/sim/actuator_state", n, nj * sim::ActuatorNetwork::kStateSize,
+            [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).actuator_state); });
+    GetRows(r, g + "/sim/joint_torque_Nm", n, nj,
+            [&](int i, const double* v) { Copy(v, batch_.mutable_data(i).joint_torque_Nm); });
+  }
   GetRows(r, g + "/sim/cached_points", n, sim::kMaxContactPoints, [&](int i, const double* v) {
     for (int k = 0; k < sim::kMaxContactPoints; ++k)
       batch_.mutable_data(i).cached_points[k] = static_cast<int>(v[k]);

@@ -186,9 +186,14 @@ void LocomotionEnv::ReadJointState(int i) {
     const double qd = sim::JointVel(*model_, d, k);
     r.joint_pos_rel[k] = q - sc.default_joint_pos_rad[k];
     r.joint_vel[k] = qd;
-    const double target = d.joint_target_rad[model_->dof_joint[k]];
-    r.torque_Nm[k] = std::clamp(sc.kp_Nm_per_rad * (target - q) - sc.kd_Nms_per_rad * qd,
-                                -sc.torque_limit_Nm, sc.torque_limit_Nm);
+    const int joint = model_->dof_joint[k];
+    // The network's torque is the one its last physics step applied (legged_gym's self.torques);
+    // the PD's is read at the new state, as mtac has always read it for the torque penalties.
+    r.torque_Nm[k] = model_->actuator_network
+                         ? d.joint_torque_Nm[joint]
+                         : std::clamp(sc.kp_Nm_per_rad * (d.joint_target_rad[joint] - q) -
+                                          sc.kd_Nms_per_rad * qd,
+                                      -sc.torque_limit_Nm, sc.torque_limit_Nm);
   }
 }
 

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "mjsim/mjcf.h"
 #include "mjsim/mjcf_terrain.h"
-#include "mjsim/pd_torque.h"
+#include "mjsim/drive_torque.h"
 #include "terrain/mesh_raster.h"
 
 namespace mtac::mjsim {
@@ -232,7 +232,7 @@ void MujocoPhysics::Step(int robot, sim::RobotData& d, int num_steps) {
   const int kinds[3] = {mjWARN_BADQACC, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
   for (int k = 0; k < 3; ++k) before[k] = slot.data->warning[kinds[k]].number;
   for (int step = 0; step < num_steps; ++step) {
-    SetPdTorques(*template_, *robot_, d.joint_target_rad.data(), slot.data);
+    SetDriveTorques(*template_, *robot_, d.joint_target_rad.data(), d.actuator_state, slot.data);
     mj_step(slot.model, slot.data);
     for (int k = 0; k < 3; ++k)
       if (slot.data->warning[kinds[k]].number != before[k]) {

@@ -1,8 +1,9 @@
 #include "mjsim/mujoco_robot.h"
 
+#include <algorithm>
 #include <utility>
 
-#include "mjsim/pd_torque.h"
+#include "mjsim/drive_torque.h"
 
 namespace mtac::mjsim {
 
@@ -10,6 +11,8 @@ MujocoRobot::MujocoRobot(std::shared_ptr<const MujocoModel> model,
                          std::shared_ptr<const sim::RobotModel> robot)
     : model_(std::move(model)), robot_(std::move(robot)), data_(mj_makeData(model_->get())) {
   target_rad_.assign(robot_->num_dofs(), 0.0);
+  if (robot_->actuator_network)
+    actuator_state_.assign(robot_->num_joints * sim::ActuatorNetwork::kStateSize, 0.0);
   Reset(sim::Vec3(0, 0, 0.6), Eigen::Quaterniond::Identity());
 }
 
@@ -19,6 +22,7 @@ void MujocoRobot::Reset(const sim::Vec3& p_GB_G, const Eigen::Quaterniond& q_GB,
                         const std::vector<double>& joint_pos_rad) {
   const mjModel* m = model_->get();
   mj_resetData(m, data_);
+  std::fill(actuator_state_.begin(), actuator_state_.end(), 0.0);
   const int base = m->jnt_qposadr[m->body_jntadr[model_->base_body()]];
   for (int k = 0; k < 3; ++k) data_->qpos[base + k] = p_GB_G[k];
   data_->qpos[base + 3] = q_GB.w();
@@ -43,7 +47,7 @@ void MujocoRobot::SetAction(const double* action) {
 
 void MujocoRobot::StepPhysics(int num_steps) {
   for (int k = 0; k < num_steps; ++k) {
-    SetPdTorques(*model_, *robot_, target_rad_.data(), data_);
+    SetDriveTorques(*model_, *robot_, target_rad_.data(), actuator_state_, data_);
     mj_step(model_->get(), data_);
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
-// One robot in MuJoCo under mtac's PD law (docs/simulation.md, "MuJoCo"; pd_torque.h); targets q* =
-// q_default + action_scale * a from an action in DOF order; then one mj_step (semi-implicit Euler,
-// dt_s).
+// One robot in MuJoCo under mtac's PD law (docs/simulation.md, "MuJoCo"; drive_torque.h); targets
+// q* = q_default + action_scale * a from an action in DOF order; then one mj_step (semi-implicit
+// Euler, dt_s).
 
 #include <memory>
 #include <vector>
@@ -38,6 +38,8 @@ class MujocoRobot {
   std::shared_ptr<const sim::RobotModel> robot_;
   mjData* data_ = nullptr;
   std::vector<double> target_rad_;  // per joint, body order
+  // The actuator network's states (sim::RobotData::actuator_state's layout); empty with the PD.
+  std::vector<double> actuator_state_;
 };
 
 }  // namespace mtac::mjsim

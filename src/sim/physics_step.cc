@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/phase_profile.h"
+#include "sim/joint_drive.h"
 
 namespace mtac::sim {
 namespace {
@@ -38,17 +39,17 @@ void LoadKinematics(const RobotModel& model, SimbodyInstance& inst, StepScratch&
   }
 }
 
-// 2. PD torques, gravity and the contact-free acceleration.
+// 2. Drive torques (joint_drive.h, advancing the actuator network's state), gravity and the
+// contact-free acceleration.
 void CalcFreeAcceleration(const RobotModel& model, SimbodyInstance& inst, StepScratch& s,
-                          const RobotData& data) {
+                          RobotData& data) {
   const SimConfig& cfg = model.config;
   s.mobility_forces = 0.0;
   for (int j = 0; j < model.num_joints; ++j) {
     const double q = data.q[RobotModel::kQBase + j], qd = data.u[RobotModel::kUBase + j];
-    double tau = cfg.kp_Nm_per_rad * (data.joint_target_rad[j] - q) - cfg.kd_Nms_per_rad * qd;
-    tau = std::clamp(tau, -cfg.torque_limit_Nm, cfg.torque_limit_Nm);
-    const double vmax = cfg.joint_speed_limit_rad_per_s;
-    if ((qd > vmax && tau > 0.0) || (qd < -vmax && tau < 0.0)) tau = 0.0;  // speed limit
+    const double tau = JointDriveTorque(model, data.joint_target_rad[j], q, qd,
+                                        JointNetworkState(data.actuator_state, j));
+    data.joint_torque_Nm[j] = tau;
     s.mobility_forces[RobotModel::kUBase + j] = tau;
   }
   s.body_forces = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));

@@ -12,6 +12,9 @@ RobotData MakeRobotData(const RobotModel& model) {
   d.q.assign(model.nq, 0.0);
   d.u.assign(model.nu, 0.0);
   d.joint_target_rad = model.default_joint_pos_rad;
+  if (model.actuator_network)
+    d.actuator_state.assign(model.num_joints * ActuatorNetwork::kStateSize, 0.0);
+  d.joint_torque_Nm.assign(model.num_joints, 0.0);
   d.friction = model.config.contact.friction;
   d.delassus.resize(0, 0);
   d.body_contact_force_G.assign(model.num_bodies(), Vec3::Zero());
@@ -64,6 +67,8 @@ void ResetRobot(const RobotModel& model, RobotData& data) {
   data.q = data.q_initial;
   data.u = data.u_initial;
   data.joint_target_rad = model.default_joint_pos_rad;
+  std::fill(data.actuator_state.begin(), data.actuator_state.end(), 0.0);
+  std::fill(data.joint_torque_Nm.begin(), data.joint_torque_Nm.end(), 0.0);
   data.time_s = 0.0;
   data.num_steps = 0;
   data.num_cached_points = 0;

@@ -26,8 +26,11 @@ struct RobotData {
   std::vector<double> u;                     // (nu)
   std::vector<double> q_initial, u_initial;  // what Reset restores
   std::vector<double> joint_target_rad;      // (num_joints, body order) PD targets q*
-  double friction = 1.0;                     // Coulomb coefficient against the terrain
-  double added_base_mass_kg = 0.0;           // quantised; selects the Simbody instance
+  // With the actuator network: each joint's LSTM state (num_joints x kStateSize, body order),
+  // zero at an episode's start; empty with the PD.
+  std::vector<double> actuator_state;
+  double friction = 1.0;            // Coulomb coefficient against the terrain
+  double added_base_mass_kg = 0.0;  // quantised; selects the Simbody instance
   double time_s = 0.0;
   long num_steps = 0;
 
@@ -43,6 +46,7 @@ struct RobotData {
   std::vector<char> was_touching;  // (num contact slots) touching at the previous step
 
   // Outputs of the last physics step (world frame G):
+  std::vector<double> joint_torque_Nm;     // (num_joints, body order) applied drive torques
   std::vector<Vec3> body_contact_force_G;  // (num_bodies) from non-foot contact points, N
   std::vector<Vec3> foot_contact_force_G;  // (num_feet) N
   std::vector<Vec3> p_GF_G;                // (num_feet) foot sphere centres at the step start, m

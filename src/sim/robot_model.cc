@@ -45,7 +45,8 @@ void AddCapsuleSegment(const CollisionShape& shape, int index, std::vector<Conta
 
 }  // namespace
 
-RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config) {
+RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config,
+                           const std::string& base_dir) {
   RobotModel model;
   model.description = std::move(description);
   model.config = config;
@@ -56,6 +57,11 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
   model.num_joints = static_cast<int>(d.joints.size());
   model.implicit_contact = config.contact.solver == "implicit";
   model.cholesky_solve = config.contact.method.implicit_solve == "cholesky";
+  if (config.actuator.model == "network") {
+    std::filesystem::path net(config.actuator.network_file);
+    if (net.is_relative()) net = std::filesystem::path(base_dir) / net;
+    model.actuator_network = std::make_shared<const ActuatorNetwork>(ActuatorNetwork::Load(net));
+  }
   model.nq = RobotModel::kQBase + model.num_joints;
   model.nu = RobotModel::kUBase + model.num_joints;
   if (model.nu > 48) throw Error(src + ": at most 42 revolute joints are supported");
@@ -125,7 +131,7 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
 RobotModel LoadRobotModel(const SimConfig& config, const std::string& base_dir) {
   std::filesystem::path path(config.urdf);
   if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
-  return BuildRobotModel(LoadUrdf(path), config);
+  return BuildRobotModel(LoadUrdf(path), config, base_dir);
 }
 
 std::vector<Transform> CalcBodyPoses(const RobotModel& model, const Transform& X_GB0,

@@ -7,9 +7,11 @@
 // q = [quaternion of X_GB (w, x, y, z), p_GB_G, joint angles in body order],
 // u = [w_GB_G, v_GB_G, joint rates in body order]. "DOF order" is config.joint_names order.
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/actuator_network.h"
 #include "sim/robot_description.h"
 #include "sim/sim_params.h"
 
@@ -48,6 +50,8 @@ struct RobotModel {
   // config.contact.method.implicit_solve == "cholesky": SolveImplicitContactCholesky, and M^-1 J^T
   // from a factorised mass matrix (physics_step.cc).
   bool cholesky_solve = true;
+  // config.actuator.model == "network": the drive model every joint shares; null for the PD.
+  std::shared_ptr<const ActuatorNetwork> actuator_network;
   std::vector<int> dof_joint;                 // DOF d -> joint index (body order)
   std::vector<double> default_joint_pos_rad;  // per joint (body order)
   std::vector<int> feet_point;                // foot f -> index into contact_points
@@ -65,9 +69,11 @@ struct RobotModel {
   static constexpr int kUBase = 6;
 };
 
-// Builds the model from a loaded description and a validated config. Throws mtac::Error naming
-// `description.source` when a configured joint or foot link is missing.
-RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config);
+// Builds the model from a loaded description and a validated config, loading the actuator network
+// (config.actuator.network_file, relative paths against `base_dir`) when the config asks for it.
+// Throws mtac::Error naming `description.source` when a configured joint or foot link is missing.
+RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config,
+                           const std::string& base_dir = ".");
 // Loads config.urdf (relative paths against `base_dir`) and builds the model.
 RobotModel LoadRobotModel(const SimConfig& config, const std::string& base_dir = ".");
 

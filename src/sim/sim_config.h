@@ -30,6 +30,12 @@ void ContactConfig::Visit(V& v) {
 }
 
 template <class V>
+void ActuatorConfig::Visit(V& v) {
+  v("model", model, config::Check::OneOf({"pd", "network"}));
+  v("network_file", network_file);
+}
+
+template <class V>
 void SimConfig::Visit(V& v) {
   v("urdf", urdf);
   v("dt_s", dt_s, config::Check::Range(1e-5, 0.02));
@@ -43,6 +49,8 @@ void SimConfig::Visit(V& v) {
   v("kd_Nms_per_rad", kd_Nms_per_rad, config::Check::NonNegative());
   v("torque_limit_Nm", torque_limit_Nm, config::Check::Positive());
   v("joint_speed_limit_rad_per_s", joint_speed_limit_rad_per_s, config::Check::Positive());
+  // Added after the policies trained with the PD: left out when it is the PD (its default).
+  v("actuator", actuator, config::Check::OmittedAtDefault());
   v("added_mass_step_kg", added_mass_step_kg, config::Check::Positive());
   v("contact", contact);
 }

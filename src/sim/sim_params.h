@@ -63,6 +63,22 @@ struct ContactConfig {
   void Visit(V& v);  // field list, defined in sim_config.h
 };
 
+// How the joints are driven (section actuator, docs/simulation.md, "Actuator"). Left out of a
+// stored config when it is the PD: the policies trained before the section keep their PD.
+struct ActuatorConfig {
+  // "pd": the ideal PD tau = clip(kp (q* - q) - kd qd, +-torque_limit_Nm); "network": legged_gym's
+  // LSTM model of the series-elastic drive (actuator_network.h), unclipped as legged_gym applies
+  // it. Both keep joint_speed_limit_rad_per_s.
+  std::string model = "pd";
+  // The network's weights (scripts/export_actuator_network.py), relative to the working directory.
+  std::string network_file = "configs/robots/anydrive_v3_lstm.yaml";
+  bool operator==(const ActuatorConfig& o) const {
+    return model == o.model && network_file == o.network_file;
+  }
+  template <class V>
+  void Visit(V& v);  // field list, defined in sim_config.h
+};
+
 struct SimConfig {
   std::string urdf = "configs/robots/anymal_c.urdf";  // robot description
   double dt_s = 0.005;                                // physics step
@@ -83,6 +99,7 @@ struct SimConfig {
   double kd_Nms_per_rad = 2.0;                // PD damping
   double torque_limit_Nm = 80.0;              // |tau| clip
   double joint_speed_limit_rad_per_s = 20.0;  // no torque pushing a joint faster than this
+  ActuatorConfig actuator;
   // Added base masses are quantised to this step (mass is Simbody topology: one System per value).
   double added_mass_step_kg = 1.0;
   ContactConfig contact;

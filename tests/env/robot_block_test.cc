@@ -1,7 +1,8 @@
 // A block of the robots (env::RobotBlock, the part of the batch one rank simulates under mpirun,
 // docs/cluster.md) is those robots of the whole batch: the same observations, rewards and dones
 // step after step, statistics whose combination in robot order is the whole batch's to the bit,
-// and saved states that merge into the whole batch's state and load back into blocks.
+// and saved states that merge into the whole batch's state and load back into blocks; with either
+// actuator (sim.actuator.model).
 
 #include <catch2/catch.hpp>
 
@@ -45,8 +46,12 @@ void FillActions(const LocomotionEnv& env, int step, std::vector<float>& actions
 }  // namespace
 
 TEST_CASE("a block of robots is those robots of the whole batch", "[env][block]") {
+  // With the PD and with the actuator network, whose LSTM states are robot state too.
+  mtac::sim::SimConfig sim;
+  sim.actuator.model = GENERATE(as<std::string>{}, "pd", "network");
+  INFO("actuator " << sim.actuator.model);
   const auto model = std::make_shared<const mtac::sim::RobotModel>(
-      mtac::sim::LoadRobotModel(mtac::sim::SimConfig{}, MTAC_SOURCE_DIR));
+      mtac::sim::LoadRobotModel(sim, MTAC_SOURCE_DIR));
   const auto terrain = std::make_shared<const mtac::terrain::TerrainMap>(
       mtac::terrain::BuildTerrain(mtac::config::LoadFromText<mtac::terrain::TerrainConfig>(
           "raster: {border_size_m: 3.0}\ncurriculum: {num_rows: 3, num_cols: 3}", "test.yaml")));
