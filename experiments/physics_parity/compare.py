@@ -13,18 +13,18 @@ a start never reached counts as one iteration past the budget. The curve check: 
 iterations at which the new run's 20-iteration mean lies inside the old seeds' band (their
 20-iteration means' minimum to maximum).
 """
-import csv
 import os
 import re
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from training_logs import SMOOTH, START_MPS, learning_start, smooth  # noqa: E402
+import training_logs  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUDGET = 750
 WINDOW = 50
-SMOOTH = 20
-START_MPS = 0.5
 FIGURES = [("terrain_level", "terrain level"), ("lin_vel_error_mps", "v_xy error (m/s)"),
            ("mean_step_reward", "reward per step"), ("fall_rate", "fall rate")]
 CURVES = [("lin_vel_error_mps", "v_{xy} error (m/s)"), ("terrain_level", "terrain level"),
@@ -32,14 +32,7 @@ CURVES = [("lin_vel_error_mps", "v_{xy} error (m/s)"), ("terrain_level", "terrai
 
 
 def read(path):
-    with open(path) as f:
-        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-    return [r for r in rows if r["iteration"] <= BUDGET]
-
-
-def smooth(values):
-    return [sum(values[max(0, i - SMOOTH + 1):i + 1]) / len(values[max(0, i - SMOOTH + 1):i + 1])
-            for i in range(len(values))]
+    return training_logs.read(path, BUDGET)
 
 
 def runs():
@@ -54,10 +47,8 @@ def runs():
 
 
 def summary(rows):
-    error = smooth([r["lin_vel_error_mps"] for r in rows])
-    start = next((int(r["iteration"]) for r, e in zip(rows, error) if e < START_MPS), None)
-    tail = rows[-WINDOW:]
-    return start, {key: sum(r[key] for r in tail) / len(tail) for key, _ in FIGURES}
+    return learning_start(rows), {key: training_logs.tail_mean(rows, key, WINDOW)
+                                  for key, _ in FIGURES}
 
 
 def verdict(old, value):
@@ -75,29 +66,7 @@ def inside_band(old_rows, new_rows, column):
 
 
 def plot(data):
-    script = ['set terminal pngcairo size 1500,420 font ",10"',
-              f'set output "{os.path.join(HERE, "parity_stairs.png")}"',
-              'set datafile separator ","', "set grid", "set multiplot layout 1,3",
-              'set xlabel "iteration"']
-    paths = []
-    for column, label in CURVES:
-        script.append(f'set title "stairs, quick: {label}, {SMOOTH}-iteration mean"')
-        parts = []
-        for name, rows in data:
-            path = os.path.join(HERE, "logs", f".{column}_{re.sub(r'[^a-z0-9]+', '_', name)}.dat")
-            paths.append(path)
-            with open(path, "w") as f:
-                f.writelines(f"{int(r['iteration'])},{v}\n"
-                             for r, v in zip(rows, smooth([r[column] for r in rows])))
-            parts.append(f'"{path}" using 1:2 with lines lw 2 title "{name}"')
-        script.append("plot " + ", ".join(parts))
-    script.append("unset multiplot")
-    try:
-        subprocess.run(["gnuplot"], input="\n".join(script), text=True, check=True)
-    finally:
-        for path in paths:
-            if os.path.exists(path):
-                os.remove(path)
+    training_logs.plot(os.path.join(HERE, "parity_stairs.png"), "stairs, quick", CURVES, data)
 
 
 def main():

@@ -113,9 +113,9 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
   TimingResult r;
   r.terrain = kind;
   const sim::ContactMethodConfig& method = model->config.contact.method;
-  r.contact_method =
-      mujoco ? "mujoco"
-             : (method.capsules == "segment" ? "capsule/" : "spheres/") + method.implicit_solve;
+  r.contact_method = mujoco ? "mujoco"
+                            : (method.capsules == "segment" ? "capsule/" : "spheres/") +
+                                  method.implicit_solve + (model->actuator_network ? "+net" : "");
   r.threads = batch.num_threads();
   const double robot_control_steps = static_cast<double>(steps) * options.num_robots;
   r.us_per_control_step = wall * r.threads / robot_control_steps * 1e6;
@@ -216,15 +216,22 @@ int RunSimBench(const SimBenchOptions& options) {
                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   sim::SimConfig config;
   config.urdf = options.urdf;
-  // The default contact method (capsules as capsules, the Cholesky solve), capsules with the LU
-  // solve, and the legacy method (sampled spheres, LU), one right after the other on each
-  // terrain so that they compare under the same machine load; MuJoCo after them.
+  // The default contact method (capsules as capsules, the Cholesky solve), the same with the
+  // actuator network instead of the PD, capsules with the LU solve, and the legacy method
+  // (sampled spheres, LU), one right after the other on each terrain so that they compare under
+  // the same machine load; MuJoCo after them.
   std::vector<std::shared_ptr<const sim::RobotModel>> models;
-  for (const auto& [capsules, solve] :
-       {std::pair{"segment", "cholesky"}, {"segment", "lu"}, {"sampled_spheres", "lu"}}) {
+  struct Variant {
+    const char *capsules, *solve, *actuator;
+  };
+  for (const Variant& v : {Variant{"segment", "cholesky", "pd"},
+                           {"segment", "cholesky", "network"},
+                           {"segment", "lu", "pd"},
+                           {"sampled_spheres", "lu", "pd"}}) {
     sim::SimConfig c = config;
-    c.contact.method.capsules = capsules;
-    c.contact.method.implicit_solve = solve;
+    c.contact.method.capsules = v.capsules;
+    c.contact.method.implicit_solve = v.solve;
+    c.actuator.model = v.actuator;
     models.push_back(std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(c)));
   }
   const auto& model = models.front();

@@ -5,6 +5,6 @@ add_library(mtac_deploy STATIC
   deployment_contract.cc
   export_policy.cc
   onnx_mlp.cc)
-target_link_libraries(mtac_deploy PUBLIC mtac_core mtac_rl mtac_policy mtac_hrl onnx onnx_proto
+target_link_libraries(mtac_deploy PUBLIC mtac_core mtac_sim mtac_rl mtac_policy mtac_hrl onnx onnx_proto
                       yaml-cpp)
 mtac_warnings(mtac_deploy)

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/version.h"
+#include "sim/actuator_network.h"
 
 namespace mtac::deploy {
 namespace {
@@ -113,6 +114,10 @@ DeploymentContract MakeContract(const policy::TrainExpertConfig& config, int obs
   c.joint_damping_Nms_per_rad.assign(n, sim.kd_Nms_per_rad);
   c.torque_limit_Nm = sim.torque_limit_Nm;
   c.joint_speed_limit_rad_per_s = sim.joint_speed_limit_rad_per_s;
+  c.actuator_model = sim.actuator.model;
+  if (sim.actuator.model == "network")
+    c.actuator_network_sha256 =
+        sim::ActuatorNetwork::Load(sim.actuator.network_file).source_sha256();
   c.action_scale = sim.action_scale;
   c.action_clip = config.env.clip_actions;
   // env/observations.h: the proprioceptive layout, then the height samples.
@@ -171,6 +176,8 @@ void VisitContract(C& c, V& v) {
   v("joint_damping_Nms_per_rad", c.joint_damping_Nms_per_rad);
   v("torque_limit_Nm", c.torque_limit_Nm);
   v("joint_speed_limit_rad_per_s", c.joint_speed_limit_rad_per_s);
+  v("actuator_model", c.actuator_model);
+  v("actuator_network_sha256", c.actuator_network_sha256);
   v("action_scale", c.action_scale);
   v("action_clip", c.action_clip);
   v.Terms("observation_names", "observation_sizes", c.observation_terms);
@@ -188,6 +195,7 @@ void VisitContract(C& c, V& v) {
   v("height_points_y_m", c.height_points_y_m);
   v("height_base_offset_m", c.height_base_offset_m);
   v("height_clip_m", c.height_clip_m);
+  v("height_sampling", c.height_sampling);
 }
 
 struct Writer {

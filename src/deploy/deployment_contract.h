@@ -14,7 +14,8 @@
 
 namespace mtac::deploy {
 
-inline constexpr int kContractVersion = 1;
+// 2: the actuator keys and height_sampling.
+inline constexpr int kContractVersion = 2;
 
 struct ObservationTerm {
   std::string name;  // base_lin_vel, base_ang_vel, projected_gravity, velocity_commands,
@@ -38,6 +39,11 @@ struct DeploymentContract {
   std::vector<double> joint_damping_Nms_per_rad;
   double torque_limit_Nm = 0.0;
   double joint_speed_limit_rad_per_s = 0.0;
+  // The drive the policy was trained with (sim.actuator.model): "pd" (the stiffness, damping and
+  // torque limit above) or "network" (legged_gym's actuator network, identified by the SHA-256
+  // of its TorchScript source; empty with the PD).
+  std::string actuator_model = "pd";
+  std::string actuator_network_sha256;
   double action_scale = 0.0;  // q* = default_joint_pos + action_scale * clip(a, +-action_clip)
   double action_clip = 0.0;
   std::vector<ObservationTerm> observation_terms;
@@ -53,6 +59,9 @@ struct DeploymentContract {
   std::vector<double> height_points_x_m, height_points_y_m;
   double height_base_offset_m = 0.5;
   double height_clip_m = 1.0;
+  // How ground_z is read at a point: the lowest of the heightfield vertices (i, j), (i + 1, j),
+  // (i, j + 1) of the cell that holds it, as legged_gym does (docs/previous_work.md, section 1.8).
+  std::string height_sampling = "lowest_of_three_vertices";
 };
 
 // The contract of a policy trained with `config`; identity fields from the policy file.

@@ -27,19 +27,10 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
   const int proprio = ProprioceptiveSize(num_dofs_);
   WriteProprioceptiveObservation(config_.observations, in, r.rng, row.first(proprio));
   if (config_.observations.measure_heights) {
-    // Grid points rotated by the base yaw only and offset by the base position
-    // (docs/previous_work.md, section 1.8); heights are the bilinear surface (legged_gym takes
-    // the lowest of three vertices).
-    const Eigen::Vector3d p = sim::p_GB_G(d);
-    const Eigen::Vector3d forward = R_GB.col(0);
-    const double yaw = std::atan2(forward.y(), forward.x());
-    const double c = std::cos(yaw), s = std::sin(yaw);
     const terrain::Heightfield& field = terrain_ ? terrain_->heightfield : plane_;
-    double* h = height_scratch_.data();
-    for (double x : config_.observations.measured_points_x_m)
-      for (double y : config_.observations.measured_points_y_m)
-        *h++ = terrain::HeightAt(field, p.x() + c * x - s * y, p.y() + s * x + c * y);
-    WriteHeightObservation(config_.observations, p.z(), height_scratch_, r.rng,
+    MeasureHeights(config_.observations, field, sim::p_GB_G(d), R_GB, height_scratch_);
+    const double base_z_m = sim::p_GB_G(d).z();
+    WriteHeightObservation(config_.observations, base_z_m, height_scratch_, r.rng,
                            row.subspan(proprio));
   }
 }

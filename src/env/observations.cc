@@ -1,6 +1,7 @@
 #include "env/observations.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mtac::env {
 namespace {
@@ -36,6 +37,18 @@ void WriteProprioceptiveObservation(const ObservationConfig& config, const Propr
   for (double q : in.joint_pos_minus_default_rad) w.Put(q, s.dof_pos, n.dof_pos);
   for (double qd : in.joint_vel_rad_per_s) w.Put(qd, s.dof_vel, n.dof_vel);
   for (float a : in.last_action) w.Put(a, 1.0, 0.0);
+}
+
+void MeasureHeights(const ObservationConfig& config, const terrain::Heightfield& field,
+                    const Eigen::Vector3d& p_GB_G, const Eigen::Matrix3d& R_GB,
+                    std::span<double> ground_height_m) {
+  const double yaw = std::atan2(R_GB(1, 0), R_GB(0, 0));  // heading of the base's x axis
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  size_t k = 0;
+  for (double x : config.measured_points_x_m)
+    for (double y : config.measured_points_y_m)
+      ground_height_m[k++] =
+          terrain::MeasuredHeightAt(field, p_GB_G.x() + c * x - s * y, p_GB_G.y() + s * x + c * y);
 }
 
 void WriteHeightObservation(const ObservationConfig& config, double base_z_m,

@@ -17,6 +17,7 @@
 #include "core/config.h"
 #include "core/rng.h"
 #include "env/commands.h"
+#include "terrain/heightfield.h"
 
 namespace mtac::env {
 
@@ -102,6 +103,14 @@ struct ProprioceptiveInputs {
 // noise when config.noise.add_noise is on.
 void WriteProprioceptiveObservation(const ObservationConfig& config, const ProprioceptiveInputs& in,
                                     Rng& rng, std::span<float> out);
+
+// The terrain heights of the scan (config.measured_points_x_m outer, _y_m inner, in the base's
+// yaw frame: the points turn with the base's heading only, not its roll or pitch, and are offset
+// by its position) as legged_gym measures them (terrain::MeasuredHeightAt), into
+// ground_height_m (num_height_points() values).
+void MeasureHeights(const ObservationConfig& config, const terrain::Heightfield& field,
+                    const Eigen::Vector3d& p_GB_G, const Eigen::Matrix3d& R_GB,
+                    std::span<double> ground_height_m);
 
 // Appends height samples: out[i] = clip(base_z - 0.5 - ground_height[i], -1, 1) * scale (+ noise).
 void WriteHeightObservation(const ObservationConfig& config, double base_z_m,

@@ -3,12 +3,14 @@
 // physics step and joint the PD or the actuator network, then the speed limit; written into the
 // joint's motor (gear 1).
 
+#include <array>
 #include <vector>
 
 #include <mujoco/mujoco.h>
 
 #include "mjsim/mujoco_model.h"
 #include "sim/joint_drive.h"
+#include "sim/robot_data.h"
 #include "sim/robot_model.h"
 
 namespace mtac::mjsim {
@@ -19,13 +21,15 @@ namespace mtac::mjsim {
 inline void SetDriveTorques(const MujocoModel& model, const sim::RobotModel& robot,
                             const double* target_rad, std::vector<double>& actuator_state,
                             mjData* data) {
+  std::array<double, sim::kMaxCoordinates> error, rate, tau;  // per joint, body order
   for (int dof = 0; dof < robot.num_dofs(); ++dof) {
     const int joint = robot.dof_joint[dof];
-    const double q = data->qpos[model.qpos_of_dof(dof)];
-    const double qd = data->qvel[model.qvel_of_dof(dof)];
-    data->ctrl[model.actuator_of_dof(dof)] = sim::JointDriveTorque(
-        robot, target_rad[joint], q, qd, sim::JointNetworkState(actuator_state, joint));
+    error[joint] = target_rad[joint] - data->qpos[model.qpos_of_dof(dof)];
+    rate[joint] = data->qvel[model.qvel_of_dof(dof)];
   }
+  sim::DriveTorques(robot, error.data(), rate.data(), actuator_state, tau.data());
+  for (int dof = 0; dof < robot.num_dofs(); ++dof)
+    data->ctrl[model.actuator_of_dof(dof)] = tau[robot.dof_joint[dof]];
 }
 
 }  // namespace mtac::mjsim

@@ -56,41 +56,25 @@ double ReadScalar(const YAML::Node& root, const std::string& path, const std::st
   return v;
 }
 
-template <size_t kRows, size_t kCols>
-void Assign(const Eigen::MatrixXd& m, std::array<std::array<double, kCols>, kRows>& out) {
-  for (size_t r = 0; r < kRows; ++r)
-    for (size_t c = 0; c < kCols; ++c) out[r][c] = m(r, c);
+using Gates = Eigen::Array<double, ActuatorNetwork::kGates, Eigen::Dynamic, Eigen::ColMajor,
+                           ActuatorNetwork::kGates, ActuatorNetwork::kMaxJoints>;
+using Hidden = Eigen::Map<Eigen::Matrix<double, ActuatorNetwork::kHidden, Eigen::Dynamic>>;
+
+// 1 / (1 + e^-x), vectorised (Eigen's packet exp).
+template <class X>
+auto Sigmoid(const X& x) {
+  return (1.0 + (-x).exp()).inverse();
 }
 
-template <size_t kCols>
-void AssignRow(const Eigen::MatrixXd& m, std::array<double, kCols>& out) {
-  for (size_t c = 0; c < kCols; ++c) out[c] = m(0, c);
-}
-
-// gates += W x, W with kIn inputs per row.
-template <size_t kIn>
-void AddProduct(const std::array<std::array<double, kIn>, ActuatorNetwork::kGates>& w,
-                const double* x, double* gates) {
-  for (int r = 0; r < ActuatorNetwork::kGates; ++r) {
-    double sum = 0.0;
-    for (size_t c = 0; c < kIn; ++c) sum += w[r][c] * x[c];
-    gates[r] += sum;
-  }
-}
-
-inline double Sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
-
-// One LSTM cell: gates = pre-activations (kGates), h and c updated in place.
-void Cell(const double* gates, double* h, double* c) {
+// One LSTM layer for all joints: gates (kGates x n) of pre-activations; h and c updated.
+void Cell(const Gates& gates, Hidden& h, Hidden& c) {
   constexpr int n = ActuatorNetwork::kHidden;
-  for (int k = 0; k < n; ++k) {
-    const double i = Sigmoid(gates[k]);
-    const double f = Sigmoid(gates[n + k]);
-    const double g = std::tanh(gates[2 * n + k]);
-    const double o = Sigmoid(gates[3 * n + k]);
-    c[k] = f * c[k] + i * g;
-    h[k] = o * std::tanh(c[k]);
-  }
+  const auto i = Sigmoid(gates.topRows<n>());
+  const auto f = Sigmoid(gates.middleRows<n>(n));
+  const auto g = 2.0 * Sigmoid(2.0 * gates.middleRows<n>(2 * n)) - 1.0;  // tanh
+  const auto o = Sigmoid(gates.bottomRows<n>());
+  c.array() = f * c.array() + i * g;
+  h.array() = o * (2.0 * Sigmoid(2.0 * c.array()) - 1.0);
 }
 
 }  // namespace
@@ -109,43 +93,45 @@ ActuatorNetwork ActuatorNetwork::Load(const std::string& path) {
     throw Error(path + ": hidden_size: expected " + std::to_string(kHidden));
   if (ReadScalar(root, path, "num_layers") != 2) throw Error(path + ": num_layers: expected 2");
   ActuatorNetwork net;
-  AssignRow(ReadMatrix(root, path, "in_scale", 1, 2), net.in_scale_);
+  net.in_scale_ = ReadMatrix(root, path, "in_scale", 1, 2).transpose();
   net.out_scale_ = ReadScalar(root, path, "out_scale");
-  Assign(ReadMatrix(root, path, "weight_ih_l0", kGates, 2), net.w_ih_1_);
-  Assign(ReadMatrix(root, path, "weight_hh_l0", kGates, kHidden), net.w_hh_1_);
-  Assign(ReadMatrix(root, path, "weight_ih_l1", kGates, kHidden), net.w_ih_2_);
-  Assign(ReadMatrix(root, path, "weight_hh_l1", kGates, kHidden), net.w_hh_2_);
-  AssignRow(ReadMatrix(root, path, "bias_ih_l0", 1, kGates) +
-                ReadMatrix(root, path, "bias_hh_l0", 1, kGates),
-            net.b_1_);
-  AssignRow(ReadMatrix(root, path, "bias_ih_l1", 1, kGates) +
-                ReadMatrix(root, path, "bias_hh_l1", 1, kGates),
-            net.b_2_);
-  AssignRow(ReadMatrix(root, path, "linear_weight", 1, kHidden), net.w_out_);
+  net.w_ih_1_ = ReadMatrix(root, path, "weight_ih_l0", kGates, 2);
+  net.w_hh_1_ = ReadMatrix(root, path, "weight_hh_l0", kGates, kHidden);
+  net.w_ih_2_ = ReadMatrix(root, path, "weight_ih_l1", kGates, kHidden);
+  net.w_hh_2_ = ReadMatrix(root, path, "weight_hh_l1", kGates, kHidden);
+  net.b_1_ = (ReadMatrix(root, path, "bias_ih_l0", 1, kGates) +
+              ReadMatrix(root, path, "bias_hh_l0", 1, kGates))
+                 .transpose();
+  net.b_2_ = (ReadMatrix(root, path, "bias_ih_l1", 1, kGates) +
+              ReadMatrix(root, path, "bias_hh_l1", 1, kGates))
+                 .transpose();
+  net.w_out_ = ReadMatrix(root, path, "linear_weight", 1, kHidden);
   net.b_out_ = ReadMatrix(root, path, "linear_bias", 1, 1)(0, 0);
   if (const YAML::Node sha = root["source_sha256"]; sha && sha.IsScalar())
     net.source_sha256_ = sha.as<std::string>();
   return net;
 }
 
-double ActuatorNetwork::Step(double position_error_rad, double joint_vel_rad_per_s,
-                             double* state) const {
-  double* h1 = state;
-  double* c1 = state + kHidden;
-  double* h2 = state + 2 * kHidden;
-  double* c2 = state + 3 * kHidden;
-  const double x[2] = {in_scale_[0] * position_error_rad, in_scale_[1] * joint_vel_rad_per_s};
-  std::array<double, kGates> gates = b_1_;
-  AddProduct(w_ih_1_, x, gates.data());
-  AddProduct(w_hh_1_, h1, gates.data());
-  Cell(gates.data(), h1, c1);
-  gates = b_2_;
-  AddProduct(w_ih_2_, h1, gates.data());
-  AddProduct(w_hh_2_, h2, gates.data());
-  Cell(gates.data(), h2, c2);
-  double out = b_out_;
-  for (int k = 0; k < kHidden; ++k) out += w_out_[k] * h2[k];
-  return out_scale_ * out;
+void ActuatorNetwork::Step(int n, const double* position_error_rad,
+                           const double* joint_vel_rad_per_s, double* state,
+                           double* torque_Nm) const {
+  Hidden h1(state, kHidden, n), c1(state + kHidden * n, kHidden, n);
+  Hidden h2(state + 2 * kHidden * n, kHidden, n), c2(state + 3 * kHidden * n, kHidden, n);
+  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, kMaxJoints> x(2, n);
+  for (int j = 0; j < n; ++j)
+    x.col(j) << in_scale_[0] * position_error_rad[j], in_scale_[1] * joint_vel_rad_per_s[j];
+  Gates gates(kGates, n);
+  // Coefficient-based products: no GEMM packing for these small sizes.
+  gates.matrix().noalias() = w_ih_1_.lazyProduct(x);
+  gates.matrix().noalias() += w_hh_1_.lazyProduct(h1);
+  gates.colwise() += b_1_.array();
+  Cell(gates, h1, c1);
+  gates.matrix().noalias() = w_ih_2_.lazyProduct(h1);
+  gates.matrix().noalias() += w_hh_2_.lazyProduct(h2);
+  gates.colwise() += b_2_.array();
+  Cell(gates, h2, c2);
+  for (int j = 0; j < n; ++j)
+    torque_Nm[j] = out_scale_ * (w_out_.transpose().dot(h2.col(j)) + b_out_);
 }
 
 }  // namespace mtac::sim

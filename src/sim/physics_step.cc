@@ -1,6 +1,7 @@
 #include "sim/physics_step.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/phase_profile.h"
@@ -45,13 +46,14 @@ void CalcFreeAcceleration(const RobotModel& model, SimbodyInstance& inst, StepSc
                           RobotData& data) {
   const SimConfig& cfg = model.config;
   s.mobility_forces = 0.0;
+  std::array<double, kMaxCoordinates> error, rate;
   for (int j = 0; j < model.num_joints; ++j) {
-    const double q = data.q[RobotModel::kQBase + j], qd = data.u[RobotModel::kUBase + j];
-    const double tau = JointDriveTorque(model, data.joint_target_rad[j], q, qd,
-                                        JointNetworkState(data.actuator_state, j));
-    data.joint_torque_Nm[j] = tau;
-    s.mobility_forces[RobotModel::kUBase + j] = tau;
+    error[j] = data.joint_target_rad[j] - data.q[RobotModel::kQBase + j];
+    rate[j] = data.u[RobotModel::kUBase + j];
   }
+  DriveTorques(model, error.data(), rate.data(), data.actuator_state, data.joint_torque_Nm.data());
+  for (int j = 0; j < model.num_joints; ++j)
+    s.mobility_forces[RobotModel::kUBase + j] = data.joint_torque_Nm[j];
   s.body_forces = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
   const SimTK::State& state = inst.state;
   for (int b = 0; b < model.num_bodies(); ++b) {

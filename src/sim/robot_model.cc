@@ -58,6 +58,10 @@ RobotModel BuildRobotModel(RobotDescription description, const SimConfig& config
   model.implicit_contact = config.contact.solver == "implicit";
   model.cholesky_solve = config.contact.method.implicit_solve == "cholesky";
   if (config.actuator.model == "network") {
+    if (static_cast<int>(d.joints.size()) > ActuatorNetwork::kMaxJoints)
+      throw Error(src + ": sim.actuator.model network drives at most " +
+                  std::to_string(ActuatorNetwork::kMaxJoints) + " joints, the robot has " +
+                  std::to_string(d.joints.size()));
     std::filesystem::path net(config.actuator.network_file);
     if (net.is_relative()) net = std::filesystem::path(base_dir) / net;
     model.actuator_network = std::make_shared<const ActuatorNetwork>(ActuatorNetwork::Load(net));

@@ -49,6 +49,20 @@ double HeightAt(const Heightfield& field, double x_m, double y_m) {
   return SampleHeight(field, x_m, y_m).height_m;
 }
 
+double MeasuredHeightAt(const Heightfield& f, double x_m, double y_m) {
+  const auto index = [](double coord_m, double origin_m, double cell_m, int n) {
+    const double u = std::floor((coord_m - origin_m) / cell_m);
+    // NaN and far outside: the nearest edge cell, as legged_gym's clip.
+    if (!(u > 0.0)) return 0;
+    return static_cast<int>(std::min(u, static_cast<double>(std::max(n - 2, 0))));
+  };
+  const int i = index(x_m, f.origin_x_m, f.cell_size_m, f.nx);
+  const int j = index(y_m, f.origin_y_m, f.cell_size_m, f.ny);
+  const int i1 = std::min(i + 1, f.nx - 1), j1 = std::min(j + 1, f.ny - 1);
+  return std::min({static_cast<double>(f.at(i, j)), static_cast<double>(f.at(i1, j)),
+                   static_cast<double>(f.at(i, j1))});
+}
+
 double MaxHeightIn(const Heightfield& f, double x0_m, double x1_m, double y0_m, double y1_m) {
   const int ix0 =
       std::max(0, static_cast<int>(std::ceil((x0_m - f.origin_x_m) / f.cell_size_m - 1e-9)));

@@ -35,6 +35,12 @@ struct HeightSample {
 };
 HeightSample SampleHeight(const Heightfield& field, double x_m, double y_m);
 
+// The height a legged_gym height measurement reads at world (x, y) (docs/previous_work.md,
+// section 1.8): the cell's vertex (i, j) = floor of the grid coordinates, clamped to
+// [0, n - 2], and the lowest of the vertices (i, j), (i + 1, j) and (i, j + 1). Not the surface:
+// near a riser it reads the lower step up to one cell past the edge.
+double MeasuredHeightAt(const Heightfield& field, double x_m, double y_m);
+
 // Maximum height over the vertices inside the axis-aligned box [x0, x1] x [y0, y1] (m).
 double MaxHeightIn(const Heightfield& field, double x0_m, double x1_m, double y0_m, double y1_m);
 

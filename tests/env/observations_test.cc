@@ -2,7 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 using namespace mtac::env;
 
@@ -117,4 +121,74 @@ TEST_CASE("Commands are drawn in range and small planar commands are zeroed", "[
   CHECK(HeadingYawRate(1.0, 0.0, 0.5) == Approx(0.5));
   CHECK(HeadingYawRate(3.0, -3.0, 0.5) == Approx(0.5 * WrapToPi(6.0)));
   CHECK(HeadingYawRate(3.0, 0.0, 0.5) == 1.0);  // clipped
+}
+
+namespace {
+
+// Stairs along x: 0.3 m treads (3 cells of 0.1 m) rising 0.1 m each, flat along y.
+mtac::terrain::Heightfield StairField() {
+  mtac::terrain::Heightfield f;
+  f.nx = f.ny = 41;
+  f.cell_size_m = 0.1;
+  f.height_m.resize(41 * 41);
+  for (int ix = 0; ix < 41; ++ix)
+    for (int iy = 0; iy < 41; ++iy) f.at(ix, iy) = 0.1f * static_cast<float>(ix / 3);
+  return f;
+}
+
+// The scan value of grid point (x, y) of the base frame (x outer, y inner).
+double Scan(const ObservationConfig& c, const std::vector<double>& h, double x, double y) {
+  const auto ix = std::find_if(c.measured_points_x_m.begin(), c.measured_points_x_m.end(),
+                               [&](double v) { return std::abs(v - x) < 1e-9; });
+  const auto iy = std::find_if(c.measured_points_y_m.begin(), c.measured_points_y_m.end(),
+                               [&](double v) { return std::abs(v - y) < 1e-9; });
+  REQUIRE(ix != c.measured_points_x_m.end());
+  REQUIRE(iy != c.measured_points_y_m.end());
+  return h[(ix - c.measured_points_x_m.begin()) * c.measured_points_y_m.size() +
+           (iy - c.measured_points_y_m.begin())];
+}
+
+}  // namespace
+
+TEST_CASE("The height scan reads legged_gym's samples on a stair tile, in the base's yaw frame",
+          "[env][observations]") {
+  ObservationConfig c;
+  c.measure_heights = true;
+  REQUIRE(c.num_height_points() == 187);
+  const auto field = StairField();
+  std::vector<double> h(187);
+  const Eigen::Vector3d p(2.05, 2.05, 0.9);  // mid-cell: vertex (20, 20), height 0.6 m
+  SECTION("heading along +x") {
+    MeasureHeights(c, field, p, Eigen::Matrix3d::Identity(), h);
+    CHECK(Scan(c, h, 0.0, 0.0) == Approx(0.6));   // min of vertices 20, 21 (0.6, 0.7), 20
+    CHECK(Scan(c, h, 0.1, 0.0) == Approx(0.7));   // vertices 21, 22: both 0.7
+    CHECK(Scan(c, h, -0.1, 0.0) == Approx(0.6));  // 19, 20
+    // Vertices 23 (0.7) and 24 (0.8): the lower step, where the surface is 0.75 m.
+    CHECK(Scan(c, h, 0.3, 0.0) == Approx(0.7));
+    CHECK(Scan(c, h, 0.8, 0.5) == Approx(0.9));    // vertex 28 (x = 2.85, y = 2.55)
+    CHECK(Scan(c, h, -0.8, -0.5) == Approx(0.4));  // vertex 12
+    // The observation of the centre point: clip(0.9 - 0.5 - 0.6, -1, 1) * 5 = -1.
+    std::vector<float> obs(187);
+    c.noise.add_noise = false;
+    mtac::Rng rng(1);
+    WriteHeightObservation(c, p.z(), h, rng, obs);
+    CHECK(obs[8 * 11 + 5] == Approx(-1.0));
+  }
+  SECTION("turned 90 degrees left, pitched and rolled: the grid turns with the heading only") {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    MeasureHeights(c, field, p, R, h);
+    CHECK(Scan(c, h, 0.3, 0.0) == Approx(0.6));   // ahead is +y: along the tread
+    CHECK(Scan(c, h, 0.0, -0.3) == Approx(0.7));  // the right is +x: up the stairs
+    CHECK(Scan(c, h, 0.0, 0.5) == Approx(0.5));   // the left is -x: world x 1.55, vertex 15
+    CHECK(Scan(c, h, 0.8, -0.5) == Approx(0.8));  // world (2.55, 2.85): vertex 25
+  }
+  SECTION("outside the field the edge cells are read") {
+    MeasureHeights(c, field, Eigen::Vector3d(-3.0, 2.05, 0.9), Eigen::Matrix3d::Identity(), h);
+    for (double v : h) CHECK(v == Approx(0.0));
+    MeasureHeights(c, field, Eigen::Vector3d(9.0, 2.05, 0.9), Eigen::Matrix3d::Identity(), h);
+    for (double v : h) CHECK(v == Approx(1.3));  // min(vertex 39: 1.3, vertex 40: 1.3)
+  }
 }

@@ -2,6 +2,7 @@
 // outputs, its file errors, and the drive in the simulator (joint_drive.h).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +57,8 @@ TEST_CASE("the actuator network reproduces the TorchScript module's torques", "[
     std::vector<double> state(ActuatorNetwork::kStateSize, 0.0);
     double worst = 0.0, largest = 0.0;
     for (const Sample& s : samples) {
-      const double tau = net.Step(s.error_rad, s.vel_rad_per_s, state.data());
+      double tau = 0.0;
+      net.Step(1, &s.error_rad, &s.vel_rad_per_s, state.data(), &tau);
       worst = std::max(worst, std::abs(tau - s.torque_Nm));
       largest = std::max(largest, std::abs(s.torque_Nm));
     }
@@ -66,17 +68,44 @@ TEST_CASE("the actuator network reproduces the TorchScript module's torques", "[
   }
 }
 
+// One joint's torque for one step.
+double StepOne(const ActuatorNetwork& net, double error_rad, double vel,
+               std::vector<double>& state) {
+  double tau = 0.0;
+  net.Step(1, &error_rad, &vel, state.data(), &tau);
+  return tau;
+}
+
 TEST_CASE("the actuator network carries its state: the same input gives another torque", "[sim]") {
   const ActuatorNetwork net = ActuatorNetwork::Load(kNetworkFile);
   std::vector<double> state(ActuatorNetwork::kStateSize, 0.0);
-  const double first = net.Step(0.2, 0.0, state.data());
+  const double first = StepOne(net, 0.2, 0.0, state);
   double later = first;
-  for (int k = 0; k < 20; ++k) later = net.Step(0.2, 0.0, state.data());
+  for (int k = 0; k < 20; ++k) later = StepOne(net, 0.2, 0.0, state);
   // From a zero state the drive answers 0.2 rad with about 9.6 N m, settling near 17 N m.
   CHECK(first == Approx(9.59).margin(0.01));
   CHECK(later == Approx(17.38).margin(0.01));
   std::vector<double> zero(ActuatorNetwork::kStateSize, 0.0);
-  CHECK(net.Step(0.2, 0.0, zero.data()) == Approx(first).epsilon(1e-15));
+  CHECK(StepOne(net, 0.2, 0.0, zero) == Approx(first).epsilon(1e-15));
+}
+
+TEST_CASE("the actuator network's joints are independent: 12 together equal 12 alone", "[sim]") {
+  const ActuatorNetwork net = ActuatorNetwork::Load(kNetworkFile);
+  const auto reference = ReadReference();
+  const std::vector<Sample>& random = reference.at("random");
+  constexpr int n = 12;
+  std::vector<double> together(n * ActuatorNetwork::kStateSize, 0.0);
+  std::vector<std::vector<double>> alone(n, std::vector<double>(ActuatorNetwork::kStateSize, 0.0));
+  for (int k = 0; k < 100; ++k) {
+    std::array<double, n> e, v, tau;
+    for (int j = 0; j < n; ++j) {  // joint j replays the sequence shifted by 7 j steps
+      e[j] = random[(k + 7 * j) % random.size()].error_rad;
+      v[j] = random[(k + 7 * j) % random.size()].vel_rad_per_s;
+    }
+    net.Step(n, e.data(), v.data(), together.data(), tau.data());
+    for (int j = 0; j < n; ++j)
+      REQUIRE(tau[j] == Approx(StepOne(net, e[j], v[j], alone[j])).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("a bad actuator network file is named with its key", "[sim]") {
@@ -145,14 +174,25 @@ TEST_CASE("with the actuator network the robot stands, and a reset zeroes the dr
 TEST_CASE("the drive law keeps the speed limit with either actuator", "[sim]") {
   const auto pd = test::AnymalModel();
   const auto net = NetworkModel();
-  std::vector<double> state(ActuatorNetwork::kStateSize, 0.0);
-  // Pushing a joint already past 20 rad/s further: no torque. Braking it: torque allowed.
-  CHECK(JointDriveTorque(*pd, 1.0, 0.0, 25.0, nullptr) == 0.0);
-  CHECK(JointDriveTorque(*pd, -1.0, 0.0, 25.0, nullptr) == Approx(-80.0));
-  CHECK(JointDriveTorque(*pd, 0.1, 0.0, 1.0, nullptr) == Approx(80.0 * 0.1 - 2.0 * 1.0));
-  double tau = 0.0;
-  for (int k = 0; k < 10; ++k) tau = JointDriveTorque(*net, -1.0, 0.0, 25.0, state.data());
-  CHECK(tau < -10.0);
+  // Joint 0 pushed further past 20 rad/s: no torque; joint 1 braked from it: torque allowed;
+  // joint 2 inside the limit: the PD law.
+  std::vector<double> error(12, 0.0), rate(12, 0.0), tau(12), state;
+  error[0] = 1.0, rate[0] = 25.0;
+  error[1] = -1.0, rate[1] = 25.0;
+  error[2] = 0.1, rate[2] = 1.0;
+  DriveTorques(*pd, error.data(), rate.data(), state, tau.data());
+  CHECK(tau[0] == 0.0);
+  CHECK(tau[1] == Approx(-80.0));
+  CHECK(tau[2] == Approx(80.0 * 0.1 - 2.0 * 1.0));
+  state.assign(12 * ActuatorNetwork::kStateSize, 0.0);
+  // The network brakes both over-speeding joints itself (its velocity input); a push along the
+  // motion would be cut, so neither torque is positive.
+  for (int k = 0; k < 10; ++k) {
+    DriveTorques(*net, error.data(), rate.data(), state, tau.data());
+    CHECK(tau[0] <= 0.0);
+    CHECK(tau[1] <= 0.0);
+  }
+  CHECK(tau[1] < -10.0);
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+"""Shared readers of training logs (`*_log.csv`, one row per iteration) for the experiments'
+summary scripts: the learning start as the perception issue measures it, tail means, and curves
+drawn with gnuplot.
+"""
+import csv
+import os
+import re
+import subprocess
+
+SMOOTH = 20       # iterations of the running mean
+START_MPS = 0.5   # walking: the running mean of lin_vel_error_mps below this
+
+
+def read(path, budget=None):
+    with open(path) as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    return [r for r in rows if budget is None or r["iteration"] <= budget]
+
+
+def smooth(values, window=SMOOTH):
+    return [sum(values[max(0, i - window + 1):i + 1]) / len(values[max(0, i - window + 1):i + 1])
+            for i in range(len(values))]
+
+
+def learning_start(rows):
+    """First iteration whose SMOOTH-iteration mean v_xy error is below START_MPS, else None."""
+    error = smooth([r["lin_vel_error_mps"] for r in rows])
+    return next((int(r["iteration"]) for r, e in zip(rows, error) if e < START_MPS), None)
+
+
+def tail_mean(rows, key, window):
+    tail = rows[-window:]
+    return sum(r[key] for r in tail) / len(tail)
+
+
+def plot(png, title, curves, series, width=1500):
+    """One panel per (column, label) of `curves`; `series` is [(name, rows)]. Needs gnuplot."""
+    script = [f'set terminal pngcairo size {width},420 font ",10"', f'set output "{png}"',
+              'set datafile separator ","', "set grid", f"set multiplot layout 1,{len(curves)}",
+              'set xlabel "iteration"']
+    paths = []
+    folder = os.path.dirname(png)
+    for column, label in curves:
+        script.append(f'set title "{title}: {label}, {SMOOTH}-iteration mean"')
+        parts = []
+        for name, rows in series:
+            path = os.path.join(folder, f".{column}_{re.sub(r'[^a-z0-9]+', '_', name)}.dat")
+            paths.append(path)
+            with open(path, "w") as f:
+                f.writelines(f"{int(r['iteration'])},{v}\n"
+                             for r, v in zip(rows, smooth([r[column] for r in rows])))
+            parts.append(f'"{path}" using 1:2 with lines lw 2 title "{name}"')
+        script.append("plot " + ", ".join(parts))
+    script.append("unset multiplot")
+    try:
+        subprocess.run(["gnuplot"], input="\n".join(script), text=True, check=True)
+    finally:
+        for path in paths:
+            if os.path.exists(path):
+                os.remove(path)
