@@ -44,7 +44,7 @@ FORCE ?=
 STAGE_FLAGS := $(if $(FORCE),--force,)
 SUFFIX := $(if $(filter quick,$(PROFILE)),,_$(PROFILE))
 EXPERTS := bumpy stairs steps generalist
-TERRAINS := bumpy stairs steps generalist eval_rows test_map test_map_eval
+TERRAINS := bumpy stairs steps generalist eval_rows eval_rows_release test_map test_map_eval
 POLICY_DIR := artifacts/policies
 # The paper profile runs the paper-scale sweep (30 trials per cell) into reports/paper_scale/.
 SWEEP ?= $(if $(filter paper,$(PROFILE)),paper_scale,paper)

@@ -146,9 +146,11 @@ TerrainMap BuildEvalRows(const TerrainConfig& config) {
   std::vector<TileSpec> specs(static_cast<size_t>(e.num_sections) * num_cols);
   for (int k = 0; k < e.num_sections; ++k)
     for (int j = 0; j < num_cols; ++j)
-      specs[static_cast<size_t>(k) * num_cols + j] = {courses[j].type->family,
-                                                      courses[j].scale * (k + 1) / e.num_sections,
-                                                      courses[j].stream_base + k};
+      specs[static_cast<size_t>(k) * num_cols + j] = {
+          courses[j].type->family,
+          e.section_difficulty.Difficulty(courses[j].type->name, courses[j].scale, k + 1,
+                                          e.num_sections),
+          courses[j].stream_base + k};
   TerrainMap map = Compose(config, e.num_sections, num_cols, specs);
   map.layout = "eval_rows";
   for (int j = 0; j < num_cols; ++j) {

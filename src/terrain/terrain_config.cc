@@ -42,6 +42,13 @@ std::string TerrainConfig::Validate() const {
     if (raster.border_size_m < eval_rows.start_margin_m + 1.0)
       return "raster.border_size_m: expected at least eval_rows.start_margin_m + 1 m of flat "
              "ground before the start";
+    for (const TypeFactor& f : eval_rows.section_difficulty.factors) {
+      bool known = false;
+      for (const EvalType& t : eval_rows.types) known |= t.name == f.type;
+      if (!known)
+        return "eval_rows.section_difficulty.factors: type '" + f.type +
+               "' is not one of eval_rows.types";
+    }
     return "";
   }
   if (raster.border_size_m < test_map.start_margin_m + 1.0)

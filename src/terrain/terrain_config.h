@@ -65,8 +65,45 @@ struct EvalType {
   }
 };
 
+// A difficulty factor for the sections of one evaluation type (the release's stairs test: 0.5).
+struct TypeFactor {
+  std::string type;  // an eval_rows.types name
+  double factor = 1.0;
+  template <class V>
+  void Visit(V& v) {
+    v("type", type);
+    v("factor", factor, Check::NonNegative());
+  }
+  bool operator==(const TypeFactor&) const = default;
+};
+
+// How a row's section difficulties follow from its scale s (docs/evaluation.md, "Protocols"):
+//  - "mtac": section k = 1..n has s k / n, so the last section is at s;
+//  - "release": section k has s (k - 1) / n, the MTAC authors' test row (one row of tiles at
+//    d = i / num_cols, i = 0..n - 1); the last section is at s (n - 1) / n.
+// Then multiplied by the type's factor, if `factors` names it. Left out of stored configs when it
+// is the mtac rule without factors (every terrain made before it).
+struct SectionDifficultyConfig {
+  std::string rule = "mtac";
+  std::vector<TypeFactor> factors;
+  template <class V>
+  void Visit(V& v) {
+    v("rule", rule, Check::OneOf({"mtac", "release"}));
+    v("factors", factors);
+  }
+  bool operator==(const SectionDifficultyConfig&) const = default;
+  // The difficulty of section k (1-based) of n for a row of `type` at scale s.
+  double Difficulty(const std::string& type, double s, int k, int n) const {
+    double factor = 1.0;
+    for (const TypeFactor& f : factors)
+      if (f.type == type) factor = f.factor;
+    return factor * s * (rule == "release" ? k - 1 : k) / n;
+  }
+};
+
 // Layout (c): for each type, scale s and realization, a 1 x num_sections row whose k-th section
-// (k = 1..num_sections) has difficulty s * k / num_sections. Rows are stacked along y.
+// has the difficulty of section_difficulty (by default s * k / num_sections, k = 1..num_sections).
+// Rows are stacked along y.
 struct EvalRowsConfig {
   std::vector<EvalType> types = {
       {"stairs", "stairs_pyramid"}, {"bumpy", "bumps"}, {"steps", "discrete_obstacles"}};
@@ -74,6 +111,7 @@ struct EvalRowsConfig {
   int num_sections = 5;
   int num_realizations = 1;     // copies of each row with different random streams
   double start_margin_m = 2.0;  // the robot starts this far before section 1
+  SectionDifficultyConfig section_difficulty;
   template <class V>
   void Visit(V& v) {
     v("types", types);
@@ -81,6 +119,7 @@ struct EvalRowsConfig {
     v("num_sections", num_sections, Check::Range(1, 100));
     v("num_realizations", num_realizations, Check::Range(1, 100));
     v("start_margin_m", start_margin_m, Check::Positive());
+    v("section_difficulty", section_difficulty, Check::OmittedAtDefault());
   }
 };
 

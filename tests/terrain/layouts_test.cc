@@ -126,6 +126,34 @@ eval_rows:
   CHECK(tile_sum(4, 2) != tile_sum(5, 2));  // steps s0.5 r0 vs r1
 }
 
+TEST_CASE("Evaluation rows of the release's protocol: d = s (k - 1) / 5, stairs halved",
+          "[terrain][eval]") {
+  const std::string text = R"(
+layout: eval_rows
+raster: {border_size_m: 5}
+eval_rows:
+  types: [{name: stairs, family: stairs_pyramid}, {name: steps, family: discrete_obstacles}]
+  difficulty_scales: [1.0]
+  section_difficulty: {rule: release, factors: [{type: stairs, factor: 0.5}]}
+)";
+  const TerrainMap map = BuildTerrain(Config(text));
+  REQUIRE(map.num_cols == 2);
+  for (int k = 0; k < 5; ++k) {
+    CHECK(map.tiles[k * 2 + 0].difficulty == Approx(0.5 * k / 5));  // stairs: 0, 0.1, ..., 0.4
+    CHECK(map.tiles[k * 2 + 1].difficulty == Approx(1.0 * k / 5));  // steps: 0, 0.2, ..., 0.8
+  }
+  // The section is written back (a stored config keeps it); the mtac rule without factors is not.
+  CHECK(mtac::config::ToYaml(Config(text)).find("section_difficulty") != std::string::npos);
+  CHECK(mtac::config::ToYaml(Config("layout: eval_rows\nraster: {border_size_m: 5}\n"))
+            .find("section_difficulty") == std::string::npos);
+  // A factor for a type the rows do not have is an error naming the key.
+  CHECK_THROWS_WITH(
+      Config("layout: eval_rows\nraster: {border_size_m: 5}\neval_rows: {section_difficulty: "
+             "{factors: [{type: stair, factor: 0.5}]}}\n"),
+      Catch::Contains("eval_rows.section_difficulty.factors: type 'stair' is not one of "
+                      "eval_rows.types"));
+}
+
 TEST_CASE("Test maps draw families and difficulties within range, reproducibly",
           "[terrain][test_map]") {
   const auto config = Config(
