@@ -28,6 +28,16 @@ def learning_start(rows):
     return next((int(r["iteration"]) for r, e in zip(rows, error) if e < START_MPS), None)
 
 
+def steady_start(rows, min_episode_steps=400):
+    """First iteration whose SMOOTH-iteration means have v_xy error below START_MPS and episodes
+    of at least min_episode_steps (8 s at 50 Hz), else None: robots that lurch forward and fall
+    can track the command's speed for a few seconds without walking."""
+    error = smooth([r["lin_vel_error_mps"] for r in rows])
+    length = smooth([r["mean_episode_length"] for r in rows])
+    return next((int(r["iteration"]) for r, e, n in zip(rows, error, length)
+                 if e < START_MPS and n >= min_episode_steps), None)
+
+
 def tail_mean(rows, key, window):
     tail = rows[-window:]
     return sum(r[key] for r in tail) / len(tail)

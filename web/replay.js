@@ -45,6 +45,7 @@ async function main() {
   const command = decode(d.command, Float32Array);
   const velocity = decode(d.v_GB_B, Float32Array);
   const expert = decode(d.expert, Int8Array);
+  const scan = d.scan_points > 0 ? decode(d.scan, Float32Array) : null;  // frames x points x 3
   const nb = d.bodies.length, nf = d.feet.length;
 
   const renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
@@ -124,6 +125,15 @@ async function main() {
     if (s.foot >= 0) feet[s.foot] = mesh;
   }
 
+  // A perceptive policy's height scan: the points it measured, at the heights it read.
+  let scanPoints = null;
+  if (scan) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * d.scan_points), 3));
+    scanPoints = new THREE.Points(geometry, new THREE.PointsMaterial({color: 0x8e44ad, size: 0.035}));
+    scene.add(scanPoints);
+  }
+
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
   camera.up.set(0, 0, 1);
   let mode = opts.camera || 'follow';
@@ -186,6 +196,12 @@ async function main() {
       groups[b].quaternion.set(poses[o + 4], poses[o + 5], poses[o + 6], poses[o + 3]);
     }
     for (let f = 0; f < nf; ++f) feet[f].material = contact[frame * nf + f] ? contactMaterial : footMaterial;
+    if (scanPoints) {
+      const n = 3 * d.scan_points, at = scanPoints.geometry.attributes.position;
+      at.array.set(scan.subarray(frame * n, frame * n + n));
+      for (let k = 2; k < n; k += 3) at.array[k] += 0.01;  // just above the surface
+      at.needsUpdate = true;
+    }
     const e = expert[frame];
     const cmd = command.subarray(3 * frame, 3 * frame + 3), v = velocity.subarray(3 * frame, 3 * frame + 3);
     status.textContent =

@@ -41,14 +41,16 @@ void WriteProprioceptiveObservation(const ObservationConfig& config, const Propr
 
 void MeasureHeights(const ObservationConfig& config, const terrain::Heightfield& field,
                     const Eigen::Vector3d& p_GB_G, const Eigen::Matrix3d& R_GB,
-                    std::span<double> ground_height_m) {
+                    std::span<double> ground_height_m, std::span<double> xy_G) {
   const double yaw = std::atan2(R_GB(1, 0), R_GB(0, 0));  // heading of the base's x axis
   const double c = std::cos(yaw), s = std::sin(yaw);
   size_t k = 0;
   for (double x : config.measured_points_x_m)
-    for (double y : config.measured_points_y_m)
-      ground_height_m[k++] =
-          terrain::MeasuredHeightAt(field, p_GB_G.x() + c * x - s * y, p_GB_G.y() + s * x + c * y);
+    for (double y : config.measured_points_y_m) {
+      const double x_G = p_GB_G.x() + c * x - s * y, y_G = p_GB_G.y() + s * x + c * y;
+      if (!xy_G.empty()) xy_G[2 * k] = x_G, xy_G[2 * k + 1] = y_G;
+      ground_height_m[k++] = terrain::MeasuredHeightAt(field, x_G, y_G);
+    }
 }
 
 void WriteHeightObservation(const ObservationConfig& config, double base_z_m,

@@ -107,10 +107,11 @@ void WriteProprioceptiveObservation(const ObservationConfig& config, const Propr
 // The terrain heights of the scan (config.measured_points_x_m outer, _y_m inner, in the base's
 // yaw frame: the points turn with the base's heading only, not its roll or pitch, and are offset
 // by its position) as legged_gym measures them (terrain::MeasuredHeightAt), into
-// ground_height_m (num_height_points() values).
+// ground_height_m (num_height_points() values); with a non-empty xy_G, also each point's world x
+// and y (2 values per point: the replay page draws them).
 void MeasureHeights(const ObservationConfig& config, const terrain::Heightfield& field,
                     const Eigen::Vector3d& p_GB_G, const Eigen::Matrix3d& R_GB,
-                    std::span<double> ground_height_m);
+                    std::span<double> ground_height_m, std::span<double> xy_G = {});
 
 // Appends height samples: out[i] = clip(base_z - 0.5 - ground_height[i], -1, 1) * scale (+ noise).
 void WriteHeightObservation(const ObservationConfig& config, double base_z_m,

@@ -7,7 +7,7 @@ add_library(mtac_view STATIC
   play_replay.cc
   replay_page.cc
   web_assets.cc)
-target_link_libraries(mtac_view PUBLIC mtac_core mtac_terrain mtac_sim mtac_eval mtac_hrl)
+target_link_libraries(mtac_view PUBLIC mtac_core mtac_terrain mtac_sim mtac_env mtac_eval mtac_hrl)
 set(MTAC_WEB_DIR ${CMAKE_SOURCE_DIR}/web)
 set(MTAC_THREE_JS ${MTAC_WEB_DIR}/node_modules/three/build/three.module.min.js)
 set(MTAC_THREE_LICENSE ${MTAC_WEB_DIR}/node_modules/three/LICENSE)

@@ -51,6 +51,10 @@ struct Replay {
   std::vector<float> command;         // frames x 3: v_x, v_y (m/s), yaw rate (rad/s)
   std::vector<float> v_GB_B;          // frames x 3
   std::vector<int8_t> active_expert;  // frames; -1 for a single policy
+  // A perceptive policy's height scan per frame (frames x scan_points x 3: world x, y and the
+  // measured height, env::MeasureHeights); empty for a blind one.
+  int scan_points = 0;
+  std::vector<float> scan_G;
   ReplayTerrain terrain;
   double start_x_m = 0.0, finish_x_m = 0.0, y_min_m = 0.0, y_max_m = 0.0;  // the course
 };

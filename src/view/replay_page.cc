@@ -82,7 +82,8 @@ std::string Data(const Replay& r) {
   const ReplayTerrain& t = r.terrain;
   s << "], \"poses\": \"" << Base64(r.X_GB) << "\", \"contact\": \"" << Base64(r.foot_contact)
     << "\", \"command\": \"" << Base64(r.command) << "\", \"v_GB_B\": \"" << Base64(r.v_GB_B)
-    << "\", \"expert\": \"" << Base64(r.active_expert) << "\", \"terrain\": {\"nx\": " << t.nx
+    << "\", \"expert\": \"" << Base64(r.active_expert) << "\", \"scan_points\": " << r.scan_points
+    << ", \"scan\": \"" << Base64(r.scan_G) << "\", \"terrain\": {\"nx\": " << t.nx
     << ", \"ny\": " << t.ny << ", \"origin\": [" << Number(t.origin_x_m) << ", "
     << Number(t.origin_y_m) << "], \"cell\": " << Number(t.cell_size_m) << ", \"heights\": \""
     << Base64(t.height_m) << "\", \"shift_x\": \"" << Base64(t.shift_x) << "\", \"shift_y\": \""
@@ -126,7 +127,8 @@ std::string ReplayPage(const Replay& replay) {
   if (replay.X_GB.size() != frames * bodies * 7 ||
       replay.foot_contact.size() != frames * replay.foot_names.size() ||
       replay.command.size() != frames * 3 || replay.v_GB_B.size() != frames * 3 ||
-      replay.active_expert.size() != frames)
+      replay.active_expert.size() != frames ||
+      replay.scan_G.size() != frames * replay.scan_points * 3)
     throw Error("replay page: the trial's arrays do not match its " + std::to_string(frames) +
                 " frames");
   std::string licence(ThreeJsLicense());

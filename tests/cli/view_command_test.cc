@@ -4,7 +4,8 @@
 // so +x is to the right). Bad input (another schema, a trial out of range, an unknown policy) is
 // one clear line. Chromium is installed by scripts/install_deps.sh. The tiny policy barely walks,
 // so the test first adds a drift of 3 m along x to the recorded base positions (HDF5 C API, not
-// mtac's writer): the page must show what the file records.
+// mtac's writer): the page must show what the file records. A perceptive policy's page carries
+// its height scan (187 points per frame) and plays.
 #include <hdf5.h>
 #include <png.h>
 
@@ -180,6 +181,24 @@ TEST_CASE("mtac view writes a replay that a browser plays", "[cli][view]") {
     CHECK(dom.find("<div id=\"errors\"></div>") != std::string::npos);
     const auto r = run("view --rollout play.h5 --trial 2 --out x.html");
     CHECK(r.err.find("episode 2 is out of range: the file has 2 episodes") != std::string::npos);
+  }
+  SECTION("a perceptive policy's page draws its height scan") {
+    mtac::testing::WriteText(dir / "b.yaml",
+                             "name: b\nenv: {terrain: {file: artifacts/terrain/t.h5}, "
+                             "observations: {measure_heights: true}}\n");
+    mtac::testing::WriteTinySweep(dir / "sweep_b.yaml", "artifacts/policies/b.h5",
+                                  "{time_budget_factor: 0.2, rollout_stride_steps: 1}");
+    must("train-expert --quiet --profile smoke --config b.yaml");
+    must("evaluate --quiet --config sweep_b.yaml --out artifacts/eval/tiny_b.h5");
+    must("view --rollout artifacts/eval/tiny_b.h5 --trial 0 --out seeing.html");
+    const std::string page = mtac::testing::ReadText(dir / "seeing.html");
+    CHECK(page.find("\"scan_points\": 187") != std::string::npos);
+    CHECK(mtac::testing::ReadText(dir / "replay.html").find("\"scan_points\": 0") !=
+          std::string::npos);
+    const std::string dom =
+        Chromium(dir.path(), "--dump-dom 'file://" + (dir / "seeing.html").string() + "#t=0.5'");
+    CHECK(dom.find("data-ready=\"1\"") != std::string::npos);
+    CHECK(dom.find("<div id=\"errors\"></div>") != std::string::npos);
   }
   SECTION("bad input is one line") {
     auto r = run("view --rollout artifacts/policies/a.h5 --out x.html");
