@@ -15,12 +15,12 @@
 //
 // Per call: the robot's q, u and PD targets are written into its mjData (mtac's layout mapped onto
 // MuJoCo's: the free joint's qpos is p then the quaternion, its qvel v_GB_G then w_GB_B), the PD
-// drive law sets the motors (drive_torque.h) before every mj_step, and q, u, time and the contact outputs
-// come back: the force of every contact on a foot sphere into foot_contact_force_G, on any other
-// geom into its body's body_contact_force_G (world frame, the last physics step), the foot sphere
-// centres at the last step's start into p_GF_G, MuJoCo's contact count into num_touching_points.
-// A step MuJoCo rejects (its bad-acceleration warning, after which it resets the data) leaves NaN
-// in q, which the environment reports as a simulation failure.
+// drive law sets the motors (drive_torque.h) before every mj_step, and q, u, time and the contact
+// outputs come back: the force of every contact on a foot sphere into foot_contact_force_G, on any
+// other geom into its body's body_contact_force_G (world frame, the last physics step), the foot
+// sphere centres at the last step's start into p_GF_G, MuJoCo's contact count into
+// num_touching_points. A step MuJoCo rejects (its bad-acceleration warning, after which it resets
+// the data) leaves NaN in q, which the environment reports as a simulation failure.
 
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
-// One robot in MuJoCo under mtac's drive law (docs/simulation.md, "MuJoCo"; drive_torque.h); targets
-// q* = q_default + action_scale * a from an action in DOF order; then one mj_step (semi-implicit
-// Euler, dt_s).
+// One robot in MuJoCo under mtac's drive law (docs/simulation.md, "MuJoCo"; drive_torque.h);
+// targets q* = q_default + action_scale * a from an action in DOF order; then one mj_step
+// (semi-implicit Euler, dt_s).
 
 #include <memory>
 #include <vector>
