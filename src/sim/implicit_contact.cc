@@ -120,6 +120,51 @@ int SolveImplicitContact(const ContactProblem& p, const ContactConfig& contact, 
   return num_solves;
 }
 
+namespace {
+
+// In place, the Cholesky factor L (lower triangle, L L^T = a) of the symmetric positive definite
+// n x n matrix whose lower triangle `a` holds; false when a pivot is not positive. Left-looking,
+// column by column, so that every inner loop runs down a column (contiguous): for the sizes here
+// (n <= 48) this is several times faster than Eigen::LLT's blocked path and its bookkeeping.
+bool CholeskyInPlace(ContactMatrix& a, int n) {
+  double* col = a.data();
+  const Eigen::Index ld = a.outerStride();
+  for (int j = 0; j < n; ++j) {
+    double* cj = col + j * ld;
+    for (int k = 0; k < j; ++k) {
+      const double* ck = col + k * ld;
+      const double ajk = ck[j];
+      for (int i = j; i < n; ++i) cj[i] -= ck[i] * ajk;
+    }
+    if (!(cj[j] > 0.0)) return false;
+    const double d = std::sqrt(cj[j]);
+    cj[j] = d;
+    const double inv = 1.0 / d;
+    for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+  }
+  return true;
+}
+
+// x = (L L^T)^-1 b in place, L from CholeskyInPlace.
+void CholeskySolveInPlace(const ContactMatrix& l, int n, ContactVector& x) {
+  const double* col = l.data();
+  const Eigen::Index ld = l.outerStride();
+  for (int j = 0; j < n; ++j) {  // L y = b, column by column
+    const double* cj = col + j * ld;
+    const double y = x[j] / cj[j];
+    x[j] = y;
+    for (int i = j + 1; i < n; ++i) x[i] -= cj[i] * y;
+  }
+  for (int j = n - 1; j >= 0; --j) {  // L^T x = y: row j of L^T is column j of L
+    const double* cj = col + j * ld;
+    double s = x[j];
+    for (int i = j + 1; i < n; ++i) s -= cj[i] * x[i];
+    x[j] = s / cj[j];
+  }
+}
+
+}  // namespace
+
 int SolveImplicitContactCholesky(const ContactProblem& p, const ContactConfig& contact,
                                  double friction, double dt_s, ContactVector& F) {
   const int m = p.num_points;
@@ -153,7 +198,6 @@ int SolveImplicitContactCholesky(const ContactProblem& p, const ContactConfig& c
   }
   ContactMatrix system;
   ContactVector rhs, F_local(3 * m), v_new(3 * m), scale(3 * m);
-  Eigen::LLT<ContactMatrix> llt(3 * m);
   std::array<int, kMaxContactPoints> active{};
   const int max_rounds = contact.friction_passes + 2 * m;
   int num_solves = 0;
@@ -183,10 +227,9 @@ int SolveImplicitContactCholesky(const ContactProblem& p, const ContactConfig& c
     // 2. Solve, F = S y, and the implied end-of-step velocities.
     ++num_solves;
     if (num_active > 0) {
-      llt.compute(system);
-      if (llt.info() != Eigen::Success)
+      if (!CholeskyInPlace(system, 3 * num_active))
         return num_solves + SolveImplicitContact(p, contact, friction, dt_s, F);
-      llt.solveInPlace(rhs);
+      CholeskySolveInPlace(system, 3 * num_active, rhs);
     }
     F_local.setZero();
     for (int a = 0; a < num_active; ++a) {
