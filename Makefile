@@ -3,6 +3,7 @@
 # (a Release Simbody) are found again or rebuilt, then CMake configures and compiles.
 
 SHELL := /bin/bash
+MAKEFLAGS += --no-print-directory
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 MTAC := $(BUILD_DIR)/mtac
@@ -109,6 +110,7 @@ report: evaluate sim-to-sim
 
 all-experiments: build
 	@$(MAKE) --no-print-directory report
+	@scripts/run_summary.sh $(REPORT_DIR)
 
 # Named experiments (experiments/NAME/experiment.mk): each binds configs, a profile and a sweep
 # to a target of its own.
