@@ -15,7 +15,8 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
                    const std::vector<int>& indices, policy::PolicyDriver& driver,
                    std::shared_ptr<const terrain::TerrainMap> map,
                    const std::vector<std::string>& family_names, int num_threads,
-                   std::vector<TrialResult>& results, std::vector<std::string>& expert_names) {
+                   std::vector<TrialResult>& results, std::vector<std::string>& expert_names,
+                   const std::function<void(int decided, int total)>& on_progress) {
   const int n = static_cast<int>(indices.size());
   const TrialSpec& first = specs[indices[0]];
   if (expert_names.empty()) expert_names = driver.expert_names();
@@ -167,6 +168,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
         environment.SetActive(j, false);
       }
     }
+    if (on_progress) on_progress(n - undecided, n);
   }
   for (int j = 0; j < n; ++j) {
     TrialResult& r = results[indices[j]];

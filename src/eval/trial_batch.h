@@ -5,6 +5,7 @@
 // is decided is no longer simulated; the batch ends with its last trial.
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,10 +34,13 @@ struct TrialResult {
 // Runs the trials specs[indices[j]] (all of one policy file and terrain file) with `driver`, built
 // for indices.size() robots from that policy file, and writes results[indices[j]]. `family_names`
 // indexes the rollouts' terrain_family; `expert_names` is set from the driver when empty.
+// `on_progress`, when given, is called after every control step with the number of trials
+// decided so far and the batch's size.
 void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>& specs,
                    const std::vector<int>& indices, policy::PolicyDriver& driver,
                    std::shared_ptr<const terrain::TerrainMap> map,
                    const std::vector<std::string>& family_names, int num_threads,
-                   std::vector<TrialResult>& results, std::vector<std::string>& expert_names);
+                   std::vector<TrialResult>& results, std::vector<std::string>& expert_names,
+                   const std::function<void(int decided, int total)>& on_progress = {});
 
 }  // namespace mtac::eval

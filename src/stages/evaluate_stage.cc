@@ -105,8 +105,19 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
     const auto tg = std::chrono::steady_clock::now();
     const std::unique_ptr<policy::PolicyDriver> driver =
         hrl::LoadPolicyDriver(group_keys[g].first, static_cast<int>(groups[g].size()));
+    // A line at least every 30 s while a batch runs (a MuJoCo batch takes minutes).
+    auto last_line = tg;
+    const auto progress = [&](int decided, int total) {
+      const auto now = std::chrono::steady_clock::now();
+      if (options.quiet || now - last_line < std::chrono::seconds(30)) return;
+      last_line = now;
+      std::printf("evaluate: %s on %s: %d/%d trials decided (%.0f s)\n",
+                  group_keys[g].first.c_str(), group_keys[g].second.c_str(), decided, total,
+                  std::chrono::duration<double>(now - tg).count());
+      std::fflush(stdout);
+    };
     eval::RunTrialBatch(config, specs, groups[g], *driver, shared_maps.at(group_keys[g].second),
-                        family_names, options.num_threads, results, expert_names);
+                        family_names, options.num_threads, results, expert_names, progress);
     if (!options.quiet) {
       int ok = 0;
       for (int i : groups[g]) ok += results[i].outcome == eval::TrialOutcome::kFinished;
