@@ -10,7 +10,7 @@
 
 #include "bench/contact_work_summary.h"
 #include "core/rng.h"
-#include "mjsim/mujoco_physics.h"
+#include "mjsim/engine.h"
 #include "sim/robot_batch.h"
 #include "sim/robot_model.h"
 #include "terrain/generators.h"
@@ -99,9 +99,9 @@ TimingResult Time(const std::shared_ptr<const sim::RobotModel>& model,
                   const terrain::Heightfield& field, const std::string& kind, int threads,
                   const SimBenchOptions& options, bool mujoco = false) {
   sim::RobotBatch batch(model, &field, options.num_robots, threads);
-  if (mujoco)
-    batch.set_external_physics(
-        std::make_unique<mjsim::MujocoPhysics>(model, batch.surface(), options.num_robots));
+  if (const auto make =
+          mjsim::PhysicsFactory(mujoco ? mjsim::Engine::kMujoco : mjsim::Engine::kSimbody))
+    batch.set_external_physics(make(model, batch.surface(), options.num_robots));
   PlaceRobots(batch, field);
   const double control_dt = model->config.dt_s * model->config.decimation;
   Drive(batch, static_cast<int>(0.2 / control_dt), 1);  // settle (not timed)

@@ -81,9 +81,10 @@ void RunEvaluateUnderMpi(const Options& options) {
     yaml = config::ToYaml(config);
     out = OutputPath(options, config, 0, 1);
     if (rank == 0)
-      up_to_date =
-          !options.force &&
-          CheckFreshness(out, eval::EvaluateHeader(config, yaml)).freshness == Freshness::kUpToDate;
+      up_to_date = !options.force &&
+                   CheckFreshness(
+                       out, eval::EvaluateHeader(config, yaml, stages::SweepEngineIdentity(config)))
+                           .freshness == Freshness::kUpToDate;
   } catch (const std::exception& e) {
     error = e.what();
   }
@@ -178,8 +179,9 @@ void AddEvaluateCommand(CLI::App& app) {
     run.num_threads = options->threads;
     run.quiet = options->quiet;
     const ArtifactHeader header =
-        sharded ? eval::EvaluateShardHeader(config, yaml, run.shard_index, run.shard_count)
-                : eval::EvaluateHeader(config, yaml);
+        sharded ? eval::EvaluateShardHeader(config, yaml, run.shard_index, run.shard_count,
+                                            stages::SweepEngineIdentity(config))
+                : eval::EvaluateHeader(config, yaml, stages::SweepEngineIdentity(config));
     if (!options->force && CheckFreshness(run.out, header).freshness == Freshness::kUpToDate) {
       std::printf("evaluate: %s is up to date\n", run.out.c_str());
       return;

@@ -11,6 +11,6 @@ add_library(mtac_eval STATIC
   trial_plan.cc
   trial_rollout.cc
   wilson.cc)
-target_link_libraries(mtac_eval PUBLIC mtac_core mtac_terrain mtac_sim mtac_mjsim mtac_env mtac_policy)
+target_link_libraries(mtac_eval PUBLIC mtac_core mtac_terrain mtac_sim mtac_env mtac_policy)
 mtac_warnings(mtac_eval)
 mtac_ndebug(mtac_eval)

@@ -5,7 +5,6 @@
 
 #include "eval/trial_judge.h"
 #include "eval/trial_rollout.h"
-#include "mjsim/mjcf.h"
 #include "sim/math_environment.h"
 
 namespace mtac::eval {
@@ -51,7 +50,8 @@ std::vector<std::string> SweepTerrainFiles(const SweepConfig& config) {
   return {files.begin(), files.end()};
 }
 
-ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& config_yaml) {
+ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& config_yaml,
+                              const std::string& engine_identity) {
   std::vector<std::filesystem::path> inputs;
   for (const std::string& f : SweepPolicyFiles(config)) inputs.push_back(f);
   for (const std::string& f : SweepTerrainFiles(config)) inputs.push_back(f);
@@ -63,8 +63,7 @@ ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& conf
                    config.seed,
                    inputs};
   sim::StampMathEnvironment(h);
-  if (config.trial.engine == "mujoco")
-    h.math_environment.append("\n").append(mjsim::MujocoIdentity());
+  if (!engine_identity.empty()) h.math_environment.append("\n").append(engine_identity);
   return h;
 }
 
@@ -78,8 +77,8 @@ std::vector<int64_t> ShardTrials(int index, int count, int64_t num_planned) {
 }
 
 ArtifactHeader EvaluateShardHeader(const SweepConfig& config, const std::string& config_yaml,
-                                   int index, int count) {
-  ArtifactHeader h = EvaluateHeader(config, config_yaml);
+                                   int index, int count, const std::string& engine_identity) {
+  ArtifactHeader h = EvaluateHeader(config, config_yaml, engine_identity);
   h.schema = kEvaluationShardSchema;
   h.stage = "evaluate shard " + std::to_string(index) + " of " + std::to_string(count);
   return h;
@@ -90,12 +89,14 @@ void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string
                      const std::map<std::string, std::shared_ptr<const terrain::TerrainMap>>& maps,
                      const sim::RobotModel& model, double control_dt_s,
                      const std::vector<std::string>& family_names,
-                     const std::vector<std::string>& expert_names, const ShardInfo* shard) {
+                     const std::vector<std::string>& expert_names,
+                     const std::string& engine_identity, const ShardInfo* shard) {
   // The file: per-trial table in plan order, rollouts concatenated in the same order.
   std::vector<int> order(specs.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  WriteProvenance(w, shard ? EvaluateShardHeader(config, config_yaml, shard->index, shard->count)
-                           : EvaluateHeader(config, config_yaml));
+  WriteProvenance(w, shard ? EvaluateShardHeader(config, config_yaml, shard->index, shard->count,
+                                                 engine_identity)
+                           : EvaluateHeader(config, config_yaml, engine_identity));
   w.SetAttribute("/", "name", config.name);
   if (shard) {
     ThrowUnless(shard->plan_index.size() == specs.size(),

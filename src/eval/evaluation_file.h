@@ -39,7 +39,7 @@ std::vector<int64_t> ShardTrials(int index, int count, int64_t num_planned);
 // The header of shard `index` of `count`: the evaluation's own, with the shard schema and the
 // shard in its stage name ("evaluate shard 2 of 3"), so that each shard file has its identity.
 ArtifactHeader EvaluateShardHeader(const SweepConfig& config, const std::string& config_yaml,
-                                   int index, int count);
+                                   int index, int count, const std::string& engine_identity);
 
 // Whether the sweep runs evaluation rows / the test map at all.
 bool RowsUsed(const SweepConfig& c);
@@ -50,19 +50,21 @@ std::vector<std::string> SweepPolicyFiles(const SweepConfig& config);
 std::vector<std::string> SweepTerrainFiles(const SweepConfig& config);
 
 // The provenance header of the evaluation file of `config` (inputs: its policy files, then its
-// terrain files).
-ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& config_yaml);
+// terrain files); `engine_identity` (mjsim::EngineIdentity of config.trial.engine) is appended to
+// its math environment when not empty.
+ArtifactHeader EvaluateHeader(const SweepConfig& config, const std::string& config_yaml,
+                              const std::string& engine_identity);
 
 // Writes the provenance, /policies, /trials and /rollouts: results[i] is the result of specs[i];
 // `maps` holds the specs' terrain files; `model` the robot all policies share, `control_dt_s` its
 // control period; `family_names` indexes the rollouts' terrain_family, `expert_names` their
-// active_expert.
+// active_expert; `engine_identity` as EvaluateHeader's.
 void WriteEvaluation(h5::Writer& w, const SweepConfig& config, const std::string& config_yaml,
                      const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
                      const std::map<std::string, std::shared_ptr<const terrain::TerrainMap>>& maps,
                      const sim::RobotModel& model, double control_dt_s,
                      const std::vector<std::string>& family_names,
                      const std::vector<std::string>& expert_names,
-                     const ShardInfo* shard = nullptr);
+                     const std::string& engine_identity, const ShardInfo* shard = nullptr);
 
 }  // namespace mtac::eval

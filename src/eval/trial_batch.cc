@@ -6,7 +6,6 @@
 #include "core/error.h"
 #include "env/evaluation_config.h"
 #include "env/locomotion_env.h"
-#include "mjsim/mujoco_physics.h"
 #include "policy/policy_driver.h"
 #include "sim/robot_model.h"
 
@@ -15,6 +14,7 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
                    const std::vector<int>& indices, policy::PolicyDriver& driver,
                    std::shared_ptr<const terrain::TerrainMap> map,
                    const std::vector<std::string>& family_names, int num_threads,
+                   const sim::ExternalPhysicsFactory& make_physics,
                    std::vector<TrialResult>& results, std::vector<std::string>& expert_names,
                    const std::function<void(int decided, int total)>& on_progress) {
   const int n = static_cast<int>(indices.size());
@@ -45,15 +45,9 @@ void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>
   env::EnvConfig env_config = env::EvaluationEnvConfig(low.env, n, max_limit_s, first.terrain_file);
   if (config.trial.heading_gain > 0.0) env_config.commands.heading_gain = config.trial.heading_gain;
   env::LocomotionEnv environment(env_config, model, map, config.seed, num_threads);
-  if (config.trial.engine == "mujoco") {
-    mjsim::MujocoPhysicsOptions mujoco;
-    mujoco.spacing_m = config.trial.mujoco_hfield_spacing_m;
-    // MuJoCo collides true capsules unless the sweep asks for sampled spheres explicitly (a
-    // policy's own legacy method does not: the MuJoCo re-runs have always used capsules).
-    mujoco.sampled_spheres = method.capsules == "sampled_spheres";
-    environment.UseExternalPhysics(std::make_unique<mjsim::MujocoPhysics>(
-        model, environment.batch().surface(), environment.num_envs(), mujoco));
-  }
+  if (make_physics)
+    environment.UseExternalPhysics(
+        make_physics(model, environment.batch().surface(), environment.num_envs()));
   if (std::abs(environment.dt_s() - dt_s) > 1e-12)
     throw Error(first.policy_file + ": unexpected control period");
 

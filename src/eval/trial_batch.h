@@ -15,6 +15,7 @@
 #include "eval/trial_plan.h"
 #include "eval/trial_rollout.h"
 #include "policy/policy_driver.h"
+#include "sim/external_physics.h"
 #include "terrain/terrain_file.h"
 
 namespace mtac::eval {
@@ -34,12 +35,14 @@ struct TrialResult {
 // Runs the trials specs[indices[j]] (all of one policy file and terrain file) with `driver`, built
 // for indices.size() robots from that policy file, and writes results[indices[j]]. `family_names`
 // indexes the rollouts' terrain_family; `expert_names` is set from the driver when empty.
+// `make_physics` is the engine of config.trial.engine (mjsim::PhysicsFactory; empty: Simbody).
 // `on_progress`, when given, is called after every control step with the number of trials
 // decided so far and the batch's size.
 void RunTrialBatch(const eval::SweepConfig& config, const std::vector<TrialSpec>& specs,
                    const std::vector<int>& indices, policy::PolicyDriver& driver,
                    std::shared_ptr<const terrain::TerrainMap> map,
                    const std::vector<std::string>& family_names, int num_threads,
+                   const sim::ExternalPhysicsFactory& make_physics,
                    std::vector<TrialResult>& results, std::vector<std::string>& expert_names,
                    const std::function<void(int decided, int total)>& on_progress = {});
 

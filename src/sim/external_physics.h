@@ -6,9 +6,14 @@
 // above the batch (observations, rewards, terminations, evaluation) is unchanged. Used for the
 // sim-to-sim check (mjsim::MujocoPhysics, docs/simulation.md, "MuJoCo"); never for training.
 
+#include <functional>
+#include <memory>
+
 #include "sim/robot_data.h"
 
 namespace mtac::sim {
+
+class TerrainSurface;
 
 class ExternalPhysics {
  public:
@@ -19,5 +24,11 @@ class ExternalPhysics {
   // the engine's last one). A failed step leaves non-finite values in q.
   virtual void Step(int robot, RobotData& data, int num_steps) = 0;
 };
+
+// Makes the engine for a batch of `num_robots` robots of `model` on `surface` (the batch's,
+// RobotBatch::surface()). An empty factory means the batch's own Simbody step. The engines by
+// name: mjsim/engine.h.
+using ExternalPhysicsFactory = std::function<std::unique_ptr<ExternalPhysics>(
+    std::shared_ptr<const RobotModel> model, const TerrainSurface& surface, int num_robots)>;
 
 }  // namespace mtac::sim

@@ -20,6 +20,7 @@
 #include "eval/trial_judge.h"
 #include "eval/trial_plan.h"
 #include "hrl/load_policy_driver.h"
+#include "mjsim/engine.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
 #include "terrain/terrain_file.h"
@@ -99,6 +100,15 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
     groups[it - group_keys.begin()].push_back(static_cast<int>(i));
   }
 
+  // The engine (mjsim/engine.h). MuJoCo collides true capsules unless the sweep asks for sampled
+  // spheres explicitly (a policy's own legacy method does not: the MuJoCo re-runs have always
+  // used capsules).
+  mjsim::MujocoPhysicsOptions mujoco;
+  mujoco.spacing_m = config.trial.mujoco_hfield_spacing_m;
+  mujoco.sampled_spheres = config.trial.contact_method.capsules == "sampled_spheres";
+  const sim::ExternalPhysicsFactory make_physics =
+      mjsim::PhysicsFactory(mjsim::ParseEngine(config.trial.engine, "trial.engine"), mujoco);
+
   std::vector<eval::TrialResult> results(specs.size());
   std::vector<std::string> expert_names;
   for (size_t g = 0; g < groups.size(); ++g) {
@@ -117,7 +127,8 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
       std::fflush(stdout);
     };
     eval::RunTrialBatch(config, specs, groups[g], *driver, shared_maps.at(group_keys[g].second),
-                        family_names, options.num_threads, results, expert_names, progress);
+                        family_names, options.num_threads, make_physics, results, expert_names,
+                        progress);
     if (!options.quiet) {
       int ok = 0;
       for (int i : groups[g]) ok += results[i].outcome == eval::TrialOutcome::kFinished;
@@ -136,7 +147,7 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
   h5::Writer w(options.out);
   eval::WriteEvaluation(w, config, config_yaml, specs, results, shared_maps, model,
                         low.sim.dt_s * low.sim.decimation, family_names, expert_names,
-                        sharded ? &shard : nullptr);
+                        SweepEngineIdentity(config), sharded ? &shard : nullptr);
   w.Commit();
 
   EvaluateSummary s;
@@ -145,6 +156,10 @@ EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& 
     s.num_successes += r.outcome == eval::TrialOutcome::kFinished;
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
+}
+
+std::string SweepEngineIdentity(const eval::SweepConfig& config) {
+  return mjsim::EngineIdentity(mjsim::ParseEngine(config.trial.engine, "trial.engine"));
 }
 
 }  // namespace mtac::stages

@@ -38,6 +38,10 @@ struct EvaluateSummary {
 EvaluateSummary RunEvaluate(const eval::SweepConfig& config, const std::string& config_yaml,
                             const EvaluateOptions& options);
 
+// The engine of the sweep (config.trial.engine) as eval::EvaluateHeader and WriteEvaluation
+// record it (mjsim::EngineIdentity).
+std::string SweepEngineIdentity(const eval::SweepConfig& config);
+
 // The sweep's terrain files, read, and its trial plan (what RunEvaluate runs, in file order).
 struct SweepPlan {
   std::map<std::string, std::shared_ptr<const terrain::TerrainMap>> maps;

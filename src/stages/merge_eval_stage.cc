@@ -163,7 +163,8 @@ int64_t RunMergeEval(const MergeEvalOptions& options) {
 
   h5::Writer w(options.out);
   eval::WriteEvaluation(w, config, first.provenance.config_yaml, plan.specs, results, plan.maps,
-                        model, low.sim.dt_s * low.sim.decimation, family_names, expert_names);
+                        model, low.sim.dt_s * low.sim.decimation, family_names, expert_names,
+                        SweepEngineIdentity(config));
   w.Commit();
   return static_cast<int64_t>(plan.specs.size());
 }

@@ -10,8 +10,7 @@
 #include "env/locomotion_env.h"
 #include "eval/rollout_recorder.h"
 #include "hrl/load_policy_driver.h"
-#include "mjsim/mjcf.h"
-#include "mjsim/mujoco_physics.h"
+#include "mjsim/engine.h"
 #include "report/gait_diagram.h"
 #include "sim/math_environment.h"
 #include "sim/robot_model.h"
@@ -31,7 +30,8 @@ ArtifactHeader PlayHeader(const PlayOptions& o) {
   if (o.terrain != "plane") inputs.push_back(o.terrain);
   ArtifactHeader header{"mtac.rollout", 1, "play", 2, config.str(), o.seed, inputs};
   sim::StampMathEnvironment(header);
-  if (o.engine == "mujoco") header.math_environment.append("\n").append(mjsim::MujocoIdentity());
+  const std::string engine = mjsim::EngineIdentity(mjsim::ParseEngine(o.engine, "play: --engine"));
+  if (!engine.empty()) header.math_environment.append("\n").append(engine);
   return header;
 }
 
@@ -49,12 +49,10 @@ PlaySummary RunPlay(const PlayOptions& o) {
   const env::EnvConfig env_config =
       env::EvaluationEnvConfig(policy_config.env, o.num_episodes, o.duration_s, o.terrain);
   env::LocomotionEnv environment(env_config, model, terrain, o.seed, o.num_threads);
-  if (o.engine == "mujoco")  // the sim-to-sim check (mjsim/mujoco_physics.h)
-    environment.UseExternalPhysics(std::make_unique<mjsim::MujocoPhysics>(
-        model, environment.batch().surface(), environment.num_envs()));
-  else
-    ThrowUnless(o.engine == "simbody",
-                "play: expected engine simbody or mujoco, got '" + o.engine + "'");
+  // The engine (mjsim/engine.h): MuJoCo for the sim-to-sim check.
+  if (const auto make = mjsim::PhysicsFactory(mjsim::ParseEngine(o.engine, "play: --engine")))
+    environment.UseExternalPhysics(
+        make(model, environment.batch().surface(), environment.num_envs()));
   const env::Command command{o.command[0], o.command[1], o.command[2], 0.0};
   for (int i = 0; i < o.num_episodes; ++i) {
     environment.SetFixedCommand(

@@ -219,7 +219,7 @@ TEST_CASE("in MuJoCo, evaluate runs the same trials and records the engine in it
   CHECK(m1.GetStringAttribute("/", "math_environment").find("mtac model") != std::string::npos);
   CHECK(a.GetStringAttribute("/", "math_environment").find("mujoco") == std::string::npos);
   // The engine is part of the evaluation's identity: a Simbody file is not up to date for it.
-  CHECK(mtac::eval::EvaluateHeader(sweep, mtac::config::ToYaml(sweep)).config_yaml !=
+  CHECK(mtac::eval::EvaluateHeader(sweep, mtac::config::ToYaml(sweep), "").config_yaml !=
         a.GetStringAttribute("/", "config_yaml"));
 }
 
