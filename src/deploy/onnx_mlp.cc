@@ -5,7 +5,6 @@
 
 #include <onnx/checker.h>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/version.h"
 
@@ -104,12 +103,6 @@ onnx::ModelProto MakeMlpModel(const rl::Mlp& mlp, const float* params,
     throw Error("export: ONNX's checker rejected the graph " + graph_name + ": " + e.what());
   }
   return model;
-}
-
-void WriteOnnxModel(const onnx::ModelProto& model, const std::string& path) {
-  std::string bytes;
-  ThrowUnless(model.SerializeToString(&bytes), path + ": cannot serialise the ONNX model");
-  WriteFileAtomic(path, bytes);
 }
 
 onnx::ModelProto ReadOnnxModel(const std::string& path) {

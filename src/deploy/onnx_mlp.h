@@ -26,9 +26,6 @@ onnx::ModelProto MakeMlpModel(const rl::Mlp& mlp, const float* params,
                               const std::string& output_name,
                               const std::vector<std::pair<std::string, std::string>>& metadata);
 
-// Serialises `model` to `path` atomically (the file appears complete or not at all).
-void WriteOnnxModel(const onnx::ModelProto& model, const std::string& path);
-
 // Parses an ONNX file; errors name the file.
 onnx::ModelProto ReadOnnxModel(const std::string& path);
 

@@ -163,14 +163,4 @@ void RobotBatch::ResetContactWork() {
   for (auto& worker : workers_) worker->scratch.work = ContactWork{};
 }
 
-size_t RobotBatch::ApproxBytesPerRobot() const {
-  const RobotData& d = data_[0];
-  size_t bytes = sizeof(RobotData) +
-                 sizeof(double) * (d.q.capacity() + d.u.capacity() + d.q_initial.capacity() +
-                                   d.u_initial.capacity() + d.joint_target_rad.capacity()) +
-                 sizeof(Vec3) * (d.body_contact_force_G.capacity() +
-                                 d.foot_contact_force_G.capacity() + d.p_GF_G.capacity());
-  return bytes;
-}
-
 }  // namespace mtac::sim

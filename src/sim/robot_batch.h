@@ -88,9 +88,6 @@ class RobotBatch {
   ContactWork contact_work() const;
   void ResetContactWork();
 
-  // Bytes of per-robot data plus this robot's share of the per-thread Systems and scratch.
-  size_t ApproxBytesPerRobot() const;
-
  private:
   struct Worker;
   SimbodyInstance& InstanceFor(Worker& worker, double added_mass_kg);

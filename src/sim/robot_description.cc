@@ -37,12 +37,6 @@ double RobotDescription::TotalMass() const {
   return total;
 }
 
-int RobotDescription::FindBody(const std::string& body_name) const {
-  for (size_t i = 0; i < bodies.size(); ++i)
-    if (bodies[i].name == body_name) return static_cast<int>(i);
-  return -1;
-}
-
 int RobotDescription::FindJoint(const std::string& joint_name) const {
   for (size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == joint_name) return static_cast<int>(i);

@@ -69,7 +69,6 @@ struct RobotDescription {
   std::vector<CollisionShape> shapes;
 
   double TotalMass() const;
-  int FindBody(const std::string& name) const;   // -1 when absent
   int FindJoint(const std::string& name) const;  // -1 when absent
   // The body a URDF link was merged into; -1 when no such link.
   int BodyOfLink(const std::string& link_name) const;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace mtac::terrain {
 namespace {
@@ -61,21 +60,6 @@ double MeasuredHeightAt(const Heightfield& f, double x_m, double y_m) {
   const int i1 = std::min(i + 1, f.nx - 1), j1 = std::min(j + 1, f.ny - 1);
   return std::min({static_cast<double>(f.at(i, j)), static_cast<double>(f.at(i1, j)),
                    static_cast<double>(f.at(i, j1))});
-}
-
-double MaxHeightIn(const Heightfield& f, double x0_m, double x1_m, double y0_m, double y1_m) {
-  const int ix0 =
-      std::max(0, static_cast<int>(std::ceil((x0_m - f.origin_x_m) / f.cell_size_m - 1e-9)));
-  const int ix1 = std::min(
-      f.nx - 1, static_cast<int>(std::floor((x1_m - f.origin_x_m) / f.cell_size_m + 1e-9)));
-  const int iy0 =
-      std::max(0, static_cast<int>(std::ceil((y0_m - f.origin_y_m) / f.cell_size_m - 1e-9)));
-  const int iy1 = std::min(
-      f.ny - 1, static_cast<int>(std::floor((y1_m - f.origin_y_m) / f.cell_size_m + 1e-9)));
-  double best = -std::numeric_limits<double>::infinity();
-  for (int ix = ix0; ix <= ix1; ++ix)
-    for (int iy = iy0; iy <= iy1; ++iy) best = std::max(best, static_cast<double>(f.at(ix, iy)));
-  return best;
 }
 
 }  // namespace mtac::terrain

@@ -41,7 +41,4 @@ HeightSample SampleHeight(const Heightfield& field, double x_m, double y_m);
 // near a riser it reads the lower step up to one cell past the edge.
 double MeasuredHeightAt(const Heightfield& field, double x_m, double y_m);
 
-// Maximum height over the vertices inside the axis-aligned box [x0, x1] x [y0, y1] (m).
-double MaxHeightIn(const Heightfield& field, double x0_m, double x1_m, double y0_m, double y1_m);
-
 }  // namespace mtac::terrain
