@@ -1,13 +1,8 @@
 #include "eval/paper_results.h"
 
-#include <cmath>
+#include "eval/cell_key.h"
 
 namespace mtac::eval {
-namespace {
-
-bool Near(double a, double b) { return std::abs(a - b) <= 1e-6; }
-
-}  // namespace
 
 int PaperTableOf(const std::string& terrain_type) {
   if (terrain_type == "stairs") return 1;
@@ -31,7 +26,8 @@ std::string PaperResults::Validate() const {
     for (size_t j = 0; j < i; ++j) {
       const PaperResult& o = results[j];
       if (o.policy_label == r.policy_label && o.terrain_type == r.terrain_type &&
-          Near(o.difficulty_scale, r.difficulty_scale) && Near(o.velocity_mps, r.velocity_mps))
+          SameDifficultyScale(o.difficulty_scale, r.difficulty_scale) &&
+          SameSpeed(o.velocity_mps, r.velocity_mps))
         return key + ": the same cell as results[" + std::to_string(j) + "]";
     }
   }
@@ -49,7 +45,7 @@ std::optional<PaperResult> FindPaperResult(const PaperResults& paper, const std:
                                            double velocity_mps) {
   for (const PaperResult& r : paper.results)
     if (r.policy_label == label && r.terrain_type == terrain_type &&
-        Near(r.difficulty_scale, scale) && Near(r.velocity_mps, velocity_mps))
+        SameDifficultyScale(r.difficulty_scale, scale) && SameSpeed(r.velocity_mps, velocity_mps))
       return r;
   return std::nullopt;
 }

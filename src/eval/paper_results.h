@@ -53,7 +53,7 @@ struct PaperResults {
 // Loads and validates a paper-results file; errors name the file and key.
 PaperResults LoadPaperResults(const std::filesystem::path& path);
 
-// The entry for a cell (scales and velocities compared to 1e-6), or nothing when the paper
+// The entry for a cell (the same cell as eval/cell_key.h decides it), or nothing when the paper
 // reports none.
 std::optional<PaperResult> FindPaperResult(const PaperResults& paper, const std::string& label,
                                            const std::string& terrain_type, double scale,

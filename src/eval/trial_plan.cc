@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "eval/difficulty_scale.h"
+#include "eval/cell_key.h"
 
 namespace mtac::eval {
 namespace {

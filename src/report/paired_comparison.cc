@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "eval/difficulty_scale.h"
+#include "eval/cell_key.h"
 #include "eval/sign_test.h"
 #include "report/report_text.h"
 
@@ -14,9 +14,8 @@ namespace mtac::report {
 namespace {
 
 bool SameCellKey(const Cell& a, const Cell& b) {
-  return a.terrain_type == b.terrain_type &&
-         eval::SameDifficultyScale(a.difficulty_scale, b.difficulty_scale) &&
-         std::abs(a.velocity_mps - b.velocity_mps) <= 1e-9;
+  return eval::SameCell(a.terrain_type, a.difficulty_scale, a.velocity_mps, b.terrain_type,
+                        b.difficulty_scale, b.velocity_mps);
 }
 
 }  // namespace
@@ -114,9 +113,8 @@ std::string PairedComparisonSection(const Evaluation& e, const std::vector<Cell>
     if (c.terrain_type != "test_map" || c.policy != map_policies[0]) continue;
     bool all_none = true, all_every = true;
     for (const Cell& other : cells)
-      if (other.terrain_type == "test_map" &&
-          eval::SameDifficultyScale(other.difficulty_scale, c.difficulty_scale) &&
-          other.velocity_mps == c.velocity_mps) {
+      if (eval::SameCell(other.terrain_type, other.difficulty_scale, other.velocity_mps,
+                         c.terrain_type, c.difficulty_scale, c.velocity_mps)) {
         all_none &= other.successes == 0;
         all_every &= other.successes == other.trials();
       }

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
-#include "eval/difficulty_scale.h"
+#include "eval/cell_key.h"
 
 namespace mtac::report {
 namespace {
@@ -164,9 +164,9 @@ std::vector<Cell> GroupCells(const Evaluation& e) {
   for (size_t i = 0; i < t.size(); ++i) {
     Cell* cell = nullptr;
     for (Cell& c : cells)
-      if (c.policy == t.policy[i] && c.terrain_type == t.terrain_type[i] &&
-          eval::SameDifficultyScale(c.difficulty_scale, t.difficulty_scale[i]) &&
-          std::abs(c.velocity_mps - t.velocity_mps[i]) <= 1e-9)
+      if (c.policy == t.policy[i] &&
+          eval::SameCell(c.terrain_type, c.difficulty_scale, c.velocity_mps, t.terrain_type[i],
+                         t.difficulty_scale[i], t.velocity_mps[i]))
         cell = &c;
     if (!cell) {
       cells.push_back({});

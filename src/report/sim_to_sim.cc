@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/hdf5_file.h"
 #include "core/provenance.h"
-#include "eval/difficulty_scale.h"
+#include "eval/cell_key.h"
 #include "eval/sign_test.h"
 #include "report/report_text.h"
 
@@ -135,9 +135,9 @@ SimToSim CompareEngines(const Evaluation& simbody, const std::vector<Cell>& simb
     const std::string& name = simbody.policies[a.policy].name;
     const Cell* b = nullptr;
     for (const Cell& c : mujoco_cells)
-      if (mujoco.policies[c.policy].name == name && c.terrain_type == a.terrain_type &&
-          eval::SameDifficultyScale(c.difficulty_scale, a.difficulty_scale) &&
-          std::abs(c.velocity_mps - a.velocity_mps) <= 1e-9)
+      if (mujoco.policies[c.policy].name == name &&
+          eval::SameCell(c.terrain_type, c.difficulty_scale, c.velocity_mps, a.terrain_type,
+                         a.difficulty_scale, a.velocity_mps))
         b = &c;
     if (!b) continue;
     std::map<int32_t, size_t> b_row;  // by trial index

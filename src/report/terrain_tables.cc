@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "eval/cell_key.h"
 #include "eval/trial_plan.h"
 #include "report/report_text.h"
 
@@ -129,8 +130,8 @@ TerrainReport TerrainTable(const Evaluation& e, const std::vector<Cell>& cells,
     if (r.terrain_type != type) continue;
     const bool run = std::any_of(rows.begin(), rows.end(), [&](const Row& row) {
       return row.cell && row.label == r.policy_label &&
-             std::abs(row.scale - r.difficulty_scale) < 1e-6 &&
-             std::abs(row.velocity - r.velocity_mps) < 1e-6;
+             eval::SameDifficultyScale(row.scale, r.difficulty_scale) &&
+             eval::SameSpeed(row.velocity, r.velocity_mps);
     });
     if (!run)
       rows.push_back({r.velocity_mps, r.difficulty_scale, PolicyRank(paper, r.policy_label, 0),
