@@ -9,6 +9,8 @@ import subprocess
 
 SMOOTH = 20       # iterations of the running mean
 START_MPS = 0.5   # walking: the running mean of lin_vel_error_mps below this
+COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+          "#7f7f7f", "#bcbd22", "#17becf", "#000000", "#aec7e8", "#ffbb78", "#98df8a"]
 
 
 def read(path, budget=None):
@@ -59,7 +61,9 @@ def plot(png, title, curves, series, width=1500):
             with open(path, "w") as f:
                 f.writelines(f"{int(r['iteration'])},{v}\n"
                              for r, v in zip(rows, smooth([r[column] for r in rows])))
-            parts.append(f'"{path}" using 1:2 with lines lw 2 title "{name}"')
+            color = COLORS[len(parts) % len(COLORS)]
+            parts.append(f'"{path}" using 1:2 with lines lw 2 lc rgb "{color}" '
+                         f'title "{name}" noenhanced')
         script.append("plot " + ", ".join(parts))
     script.append("unset multiplot")
     try:
