@@ -139,6 +139,8 @@ YAML::Node LoadYamlFile(const std::filesystem::path& path) {
     throw Error(path.string() + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                 ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  if (node.IsNull())  // nothing but blank lines and comments: surely not what was meant
+    throw Error(path.string() + ": empty; expected a YAML map of settings");
   CheckDuplicateKeys(node, path.string());
   return node;
 }
