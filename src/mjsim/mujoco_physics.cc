@@ -8,9 +8,9 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "mjsim/drive_torque.h"
 #include "mjsim/mjcf.h"
 #include "mjsim/mjcf_terrain.h"
-#include "mjsim/drive_torque.h"
 #include "terrain/mesh_raster.h"
 
 namespace mtac::mjsim {
