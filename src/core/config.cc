@@ -60,6 +60,7 @@ bool ParseBool(const std::string& text, bool& out) {
 std::string Expectation(const std::string& noun, const Check& check) {
   const std::string adjective = check.Describe();
   if (!check.allowed().empty()) return adjective;  // "one of {a, b}"
+  if (check.file_name()) return "a " + noun + " " + adjective;
   const auto article = [](const std::string& word) {
     return std::string("aeiou").find(word[0]) != std::string::npos ? "an " : "a ";
   };

@@ -1,5 +1,7 @@
 #include "core/config_check.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -52,6 +54,12 @@ Check Check::OneOf(std::vector<std::string> allowed) {
   return c;
 }
 
+Check Check::FileName() {
+  Check c;
+  c.kind_ = Kind::kFileName;
+  return c;
+}
+
 std::string Check::Describe() const {
   std::ostringstream s;
   switch (kind_) {
@@ -64,6 +72,8 @@ std::string Check::Describe() const {
     case Kind::kRange:
       s << "in [" << Number(lo_) << ", " << Number(hi_) << "]";
       return s.str();
+    case Kind::kFileName:
+      return "usable as a file name (letters, digits, '_', '-', '.'; not starting with '.')";
     case Kind::kOneOf:
       s << "one of {";
       for (size_t i = 0; i < allowed_.size(); ++i) s << (i ? ", " : "") << allowed_[i];
@@ -87,6 +97,12 @@ bool Check::Accepts(double value) const {
 }
 
 bool Check::Accepts(const std::string& value) const {
+  if (kind_ == Kind::kFileName)
+    return !value.empty() && value[0] != '.' &&
+           std::all_of(value.begin(), value.end(), [](char ch) {
+             return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' ||
+                    ch == '.';
+           });
   if (kind_ != Kind::kOneOf) return true;
   return std::find(allowed_.begin(), allowed_.end(), value) != allowed_.end();
 }

@@ -16,6 +16,9 @@ class Check {
   static Check NonNegative();                // >= 0
   static Check Range(double lo, double hi);  // lo <= x <= hi
   static Check OneOf(std::vector<std::string> allowed);
+  // A name that becomes part of a file path (a policy's or a sweep's default output): not empty,
+  // letters, digits, '_', '-' and '.' only, not starting with '.'.
+  static Check FileName();
   // A section added after artifacts were made from configs without it: written out (ToYaml, and
   // so every fingerprint built from it) only when it differs from its default, so those
   // artifacts stay up to date while it keeps its default. For sections with operator== only
@@ -39,9 +42,10 @@ class Check {
   bool min_max() const { return min_max_; }
   // Whether it bounds the value on both sides (a range).
   bool bounded() const { return kind_ == Kind::kRange; }
+  bool file_name() const { return kind_ == Kind::kFileName; }
 
  private:
-  enum class Kind { kNone, kPositive, kNonNegative, kRange, kOneOf };
+  enum class Kind { kNone, kPositive, kNonNegative, kRange, kOneOf, kFileName };
   Kind kind_ = Kind::kNone;
   double lo_ = 0.0;
   double hi_ = 0.0;

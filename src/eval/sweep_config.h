@@ -141,7 +141,7 @@ struct SweepConfig {
   TrialConfig trial;
   template <class V>
   void Visit(V& v) {
-    v("name", name);
+    v("name", name, Check::FileName());
     v("seed", seed);
     v("policy_suffix", policy_suffix);
     v("policies", policies);

@@ -55,7 +55,7 @@ struct TrainHighConfig {
   policy::TrainSchedule train;
   template <class V>
   void Visit(V& v) {
-    v("name", name);
+    v("name", name, config::Check::FileName());
     v("seed", seed);
     v("experts", experts);
     v("controller", controller);

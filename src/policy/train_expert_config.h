@@ -43,7 +43,7 @@ struct TrainExpertConfig {
   int only_positive_rewards_until_iteration = 0;
   template <class V>
   void Visit(V& v) {
-    v("name", name);
+    v("name", name, config::Check::FileName());
     v("seed", seed);
     v("sim", sim);
     v("env", env);
