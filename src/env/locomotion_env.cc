@@ -177,26 +177,6 @@ void LocomotionEnv::ResampleCommand(int i) {
   r.command = SampleCommand(config_.commands, r.rng);
 }
 
-void LocomotionEnv::ReadJointState(int i) {
-  Robot& r = robots_[i];
-  const sim::RobotData& d = batch_.data(i);
-  const sim::SimConfig& sc = model_->config;
-  for (int k = 0; k < num_dofs_; ++k) {
-    const double q = sim::JointPos(*model_, d, k);
-    const double qd = sim::JointVel(*model_, d, k);
-    r.joint_pos_rel[k] = q - sc.default_joint_pos_rad[k];
-    r.joint_vel[k] = qd;
-    const int joint = model_->dof_joint[k];
-    // The network's torque is the one its last physics step applied (legged_gym's self.torques);
-    // the PD's is read at the new state, as mtac has always read it for the torque penalties.
-    r.torque_Nm[k] = model_->actuator_network
-                         ? d.joint_torque_Nm[joint]
-                         : std::clamp(sc.kp_Nm_per_rad * (d.joint_target_rad[joint] - q) -
-                                          sc.kd_Nms_per_rad * qd,
-                                      -sc.torque_limit_Nm, sc.torque_limit_Nm);
-  }
-}
-
 void LocomotionEnv::SetFixedCommand(int i, const Command& command, bool track_heading) {
   robots_[i].fixed_command = true;
   robots_[i].track_heading = track_heading;

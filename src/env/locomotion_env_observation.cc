@@ -1,5 +1,7 @@
 // LocomotionEnv's observations (docs/previous_work.md, section 2.2): proprioception and, when
-// config asks for them, terrain heights around the base.
+// config asks for them, terrain heights around the base; and the joint readings they and the
+// rewards use (ReadJointState).
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -32,6 +34,26 @@ void LocomotionEnv::WriteObservation(int i, std::span<float> row) {
     const double base_z_m = sim::p_GB_G(d).z();
     WriteHeightObservation(config_.observations, base_z_m, height_scratch_, r.rng,
                            row.subspan(proprio));
+  }
+}
+
+void LocomotionEnv::ReadJointState(int i) {
+  Robot& r = robots_[i];
+  const sim::RobotData& d = batch_.data(i);
+  const sim::SimConfig& sc = model_->config;
+  for (int k = 0; k < num_dofs_; ++k) {
+    const double q = sim::JointPos(*model_, d, k);
+    const double qd = sim::JointVel(*model_, d, k);
+    r.joint_pos_rel[k] = q - sc.default_joint_pos_rad[k];
+    r.joint_vel[k] = qd;
+    const int joint = model_->dof_joint[k];
+    // The network's torque is the one its last physics step applied (legged_gym's self.torques);
+    // the PD's is read at the new state, as mtac has always read it for the torque penalties.
+    r.torque_Nm[k] = model_->actuator_network
+                         ? d.joint_torque_Nm[joint]
+                         : std::clamp(sc.kp_Nm_per_rad * (d.joint_target_rad[joint] - q) -
+                                          sc.kd_Nms_per_rad * qd,
+                                      -sc.torque_limit_Nm, sc.torque_limit_Nm);
   }
 }
 
