@@ -204,6 +204,10 @@ Replay ReadEvaluationReplay(const std::filesystem::path& evaluation, int64_t tri
   r.v_GB_B = Rows<float>(reader, "/rollouts/v_GB_B", offset, length, 3);
   r.active_expert = Rows<int8_t>(reader, "/rollouts/active_expert", offset, length, 1);
   std::vector<double> joints(dofs);
+  // A perceptive policy's scan: what it saw of the terrain, frame by frame.
+  const env::ObservationConfig& observations = driver->low_level_config().env.observations;
+  r.scan_points = observations.num_height_points();  // 0 when blind
+  std::vector<double> h(r.scan_points), xy(2 * r.scan_points);
   for (int64_t s = 0; s < length; ++s) {
     // rpy as the rollouts store it: R = Rz(yaw) Ry(pitch) Rx(roll).
     const Eigen::Quaterniond q_GB = Eigen::AngleAxisd(rpy[3 * s + 2], Eigen::Vector3d::UnitZ()) *
@@ -213,23 +217,14 @@ Replay ReadEvaluationReplay(const std::filesystem::path& evaluation, int64_t tri
     for (double v :
          BodyPoses(model, Eigen::Vector3d(p[3 * s], p[3 * s + 1], p[3 * s + 2]), q_GB, joints))
       r.X_GB.push_back(static_cast<float>(v));
-  }
-  const env::ObservationConfig& observations = driver->low_level_config().env.observations;
-  if (observations.measure_heights) {  // what the policy saw of the terrain, frame by frame
-    r.scan_points = observations.num_height_points();
-    std::vector<double> h(r.scan_points), xy(2 * r.scan_points);
-    for (int64_t s = 0; s < length; ++s) {
-      const Eigen::Matrix3d R_GB = (Eigen::AngleAxisd(rpy[3 * s + 2], Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(rpy[3 * s + 1], Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(rpy[3 * s + 0], Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
-      env::MeasureHeights(observations, map.heightfield,
-                          Eigen::Vector3d(p[3 * s], p[3 * s + 1], p[3 * s + 2]), R_GB, h, xy);
-      for (int k = 0; k < r.scan_points; ++k)
-        r.scan_G.insert(r.scan_G.end(),
-                        {static_cast<float>(xy[2 * k]), static_cast<float>(xy[2 * k + 1]),
-                         static_cast<float>(h[k])});
-    }
+    if (r.scan_points == 0) continue;
+    env::MeasureHeights(observations, map.heightfield,
+                        Eigen::Vector3d(p[3 * s], p[3 * s + 1], p[3 * s + 2]),
+                        q_GB.toRotationMatrix(), h, xy);
+    for (int k = 0; k < r.scan_points; ++k)
+      r.scan_G.insert(r.scan_G.end(),
+                      {static_cast<float>(xy[2 * k]), static_cast<float>(xy[2 * k + 1]),
+                       static_cast<float>(h[k])});
   }
   r.start_x_m = course.start_x_m;
   r.finish_x_m = course.finish_x_m;
